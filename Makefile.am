@@ -1,0 +1,127 @@
+## scry: one non-recursive Makefile for the whole tree.
+
+ACLOCAL_AMFLAGS = -I m4
+
+AM_CPPFLAGS = -include $(top_builddir)/config.h \
+	-I$(top_srcdir)/src -I$(top_builddir)/grammar \
+	-DSCRY_INSTALL_INCLUDE_DIR='"$(pkgdatadir)/include"' \
+	-DSCRY_SOURCE_INCLUDE_DIR='"$(abs_top_srcdir)/include-scenes"'
+AM_CFLAGS = -std=c11 -Wall -Wextra $(SAN_CFLAGS) $(COV_CFLAGS) $(PNG_CFLAGS)
+AM_LDFLAGS = $(SAN_CFLAGS) $(COV_CFLAGS)
+
+## ---- The grammar, turned into C at build time (never committed) ------
+
+GRAMMAR_C = grammar/parser.c grammar/parser.h grammar/lexer.c
+BUILT_SOURCES = $(GRAMMAR_C)
+CLEANFILES = $(GRAMMAR_C) grammar/parser.output
+EXTRA_DIST = grammar/parser.y grammar/lexer.l
+
+grammar/parser.c: $(srcdir)/grammar/parser.y
+	$(AM_V_GEN)$(MKDIR_P) grammar && \
+	$(BISON) -Wall -Werror -o grammar/parser.c --header=grammar/parser.h \
+	  $(srcdir)/grammar/parser.y
+grammar/parser.h: grammar/parser.c
+	@test -f $@ || { rm -f grammar/parser.c; \
+	  $(MAKE) $(AM_MAKEFLAGS) grammar/parser.c; }
+grammar/lexer.c: $(srcdir)/grammar/lexer.l grammar/parser.h
+	$(AM_V_GEN)$(MKDIR_P) grammar && $(FLEX) -o $@ $(srcdir)/grammar/lexer.l
+
+## ---- The library and the program -------------------------------------
+
+noinst_LIBRARIES = libgrammar.a libscry.a
+
+# Generated code, compiled without the warnings it was not written for.
+nodist_libgrammar_a_SOURCES = $(GRAMMAR_C)
+libgrammar_a_CFLAGS = -std=c11 -Wall -Wno-unused-function \
+	-Wno-sign-compare $(SAN_CFLAGS) $(COV_CFLAGS)
+
+libscry_a_SOURCES = \
+	src/util/arena.c src/util/arena.h \
+	src/math/vec.h src/math/xform.c src/math/xform.h \
+	src/math/bbox.c src/math/bbox.h src/math/roots.c src/math/roots.h \
+	src/lang/diag.c src/lang/diag.h src/lang/srcfile.c src/lang/srcfile.h \
+	src/lang/lex.c src/lang/lex.h src/lang/symtab.c src/lang/symtab.h \
+	src/lang/value.c src/lang/value.h src/lang/ast.c src/lang/ast.h \
+	src/lang/expr.c src/lang/expr.h src/lang/source.c src/lang/source.h \
+	src/lang/eval.c src/lang/eval.h src/lang/lang.c src/lang/lang.h \
+	src/scene/colour.h src/scene/scene.c src/scene/scene.h \
+	src/shapes/shape.h src/shapes/object.c src/shapes/sphere.c \
+	src/shapes/plane.c src/shapes/box.c src/shapes/csg.c \
+	src/accel/bvh.c src/accel/bvh.h \
+	src/render/stats.c src/render/stats.h src/render/world.c \
+	src/render/world.h src/render/camera.c src/render/camera.h \
+	src/render/trace.c src/render/trace.h src/render/render.c \
+	src/render/render.h \
+	src/image/image.c src/image/image.h src/image/png.c src/image/png.h \
+	src/image/compare.c src/image/compare.h \
+	src/cli/options.c src/cli/options.h
+
+SCRY_LIBS = libscry.a libgrammar.a libscry.a $(PNG_LIBS) $(LIBS)
+
+bin_PROGRAMS = src/scry
+src_scry_SOURCES = src/main.c
+src_scry_LDADD = $(SCRY_LIBS)
+
+dist_man_MANS = man/scry.1
+
+## ---- The include library and example scenes ---------------------------
+
+scryincludedir = $(pkgdatadir)/include
+dist_scryinclude_DATA = include-scenes/showcase.scn
+
+## ---- Tests ------------------------------------------------------------
+
+# The comparison program used by the scene tests (and by hand).
+check_PROGRAMS = tests/tools/scry-compare
+tests_tools_scry_compare_SOURCES = tests/tools/scry-compare.c
+tests_tools_scry_compare_LDADD = $(SCRY_LIBS)
+
+UNIT_TESTS = \
+	tests/unit/test_math tests/unit/test_shapes tests/unit/test_lexer \
+	tests/unit/test_parser tests/unit/test_image
+check_PROGRAMS += $(UNIT_TESTS)
+UNIT_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
+UNIT_LDADD = $(SCRY_LIBS) $(CMOCKA_LIBS)
+tests_unit_test_math_CFLAGS = $(UNIT_CFLAGS)
+tests_unit_test_math_LDADD = $(UNIT_LDADD)
+tests_unit_test_shapes_CFLAGS = $(UNIT_CFLAGS)
+tests_unit_test_shapes_LDADD = $(UNIT_LDADD)
+tests_unit_test_lexer_CFLAGS = $(UNIT_CFLAGS)
+tests_unit_test_lexer_LDADD = $(UNIT_LDADD)
+tests_unit_test_parser_CFLAGS = $(UNIT_CFLAGS)
+tests_unit_test_parser_LDADD = $(UNIT_LDADD)
+tests_unit_test_image_CFLAGS = $(UNIT_CFLAGS)
+tests_unit_test_image_LDADD = $(UNIT_LDADD)
+
+# The language cases (tests/lang/*.scn, each with its exact expected
+# output) and the regression scenes (tests/scenes/*.pov, each compared with
+# POV-Ray's render in tests/ref/) are run by one TAP script per folder,
+# which reports every case on its own line; a new case is a new file.
+TESTS = $(UNIT_TESTS) tests/lang.tap tests/scenes.tap
+TEST_EXTENSIONS = .tap
+TAP_LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
+TAP_LOG_COMPILER = $(SHELL)
+AM_TESTS_ENVIRONMENT = \
+	SCRY=$(abs_top_builddir)/src/scry \
+	SCRY_COMPARE=$(abs_top_builddir)/tests/tools/scry-compare \
+	SCRY_TEST_OUT=$(abs_top_builddir)/tests/out \
+	SCRY_SRCDIR=$(abs_top_srcdir) \
+	SCRY_INCLUDE_DIR=$(abs_top_srcdir)/include-scenes; export SCRY SCRY_COMPARE \
+	SCRY_TEST_OUT SCRY_SRCDIR SCRY_INCLUDE_DIR;
+
+EXTRA_DIST += tests/lang.tap tests/scenes.tap tests/regen-refs \
+	tests/lang tests/scenes tests/ref bench README.md .clang-format
+
+# an in-tree build leaves test logs beside the cases
+dist-hook:
+	rm -f $(distdir)/tests/*/*.log $(distdir)/tests/*/*.trs
+	rm -rf $(distdir)/bench/results/tmp
+
+clean-local:
+	rm -rf tests/out
+
+## ---- Sanitizer unit tests, for .ci/run ---------------------------------
+
+.PHONY: unit-check
+unit-check: $(UNIT_TESTS)
+	$(MAKE) $(AM_MAKEFLAGS) check TESTS="$(UNIT_TESTS)"

@@ -1,0 +1,153 @@
+/* The scene-language lexer: turns one file's text into its token arrays
+ * (srcfile.kind, srcfile.pos).  It runs once per file.  Keywords are
+ * recognised here through the parser's own token table, so the list of
+ * keywords exists only once, in parser.y. */
+%option reentrant noyywrap nounput noinput never-interactive 8bit
+%option prefix="lexer_" extra-type="struct lex_state *"
+%option nodefault warn
+
+%top{
+#include <config.h>
+}
+
+%{
+#include <stdlib.h>
+#include <string.h>
+
+#include "lang/lex.h"
+#include "lang/diag.h"
+#include "lang/srcfile.h"
+#include "parser.h"
+
+struct lex_state {
+  srcfile *file;
+  const char *base;
+  uint32_t cap;
+  int comment_depth;
+  uint32_t comment_start;
+  bool ok;
+};
+
+#define OFF() ((uint32_t)(yytext - yyextra->base))
+
+static void emit(struct lex_state *s, int kind, uint32_t off);
+static void lex_error(struct lex_state *s, uint32_t off, const char *msg);
+static void word(struct lex_state *s, const char *text, size_t len,
+                 uint32_t off);
+static void directive(struct lex_state *s, const char *text, size_t len,
+                      uint32_t off);
+%}
+
+DIGIT   [0-9]
+EXP     [eE][+-]?{DIGIT}+
+ID      [A-Za-z_][A-Za-z0-9_]*
+
+%x COMMENT
+
+%%
+
+"/*"                 { yyextra->comment_depth = 1;
+                       yyextra->comment_start = OFF(); BEGIN(COMMENT); }
+<COMMENT>"/*"        { yyextra->comment_depth++; }
+<COMMENT>"*/"        { if (--yyextra->comment_depth == 0) BEGIN(INITIAL); }
+<COMMENT>[^/*]+      { }
+<COMMENT>[/*]        { }
+<COMMENT><<EOF>>     { lex_error(yyextra, yyextra->comment_start,
+                                 "unterminated /* comment");
+                       yyterminate(); }
+
+"//"[^\n]*           { }
+[ \t\r\n\f\v]+       { }
+
+{DIGIT}+("."{DIGIT}*)?{EXP}? |
+"."{DIGIT}+{EXP}?    { emit(yyextra, NUMBER, OFF()); }
+
+\"([^"\\\n]|\\.)*\"  { emit(yyextra, STRING, OFF()); }
+\"([^"\\\n]|\\.)*    { lex_error(yyextra, OFF(),
+                                 "string not closed before the end of the line"); }
+
+{ID}                 { word(yyextra, yytext, yyleng, OFF()); }
+"#"[ \t]*{ID}        { directive(yyextra, yytext, yyleng, OFF()); }
+"#"                  { lex_error(yyextra, OFF(), "'#' must be followed by a directive name"); }
+
+"<="                 { emit(yyextra, LE, OFF()); }
+">="                 { emit(yyextra, GE, OFF()); }
+"!="                 { emit(yyextra, NE, OFF()); }
+[{}()\[\]<>,;=+\-*/?:!&|.] { emit(yyextra, (unsigned char)yytext[0], OFF()); }
+
+\xEF\xBB\xBF         { if (OFF() != 0) lex_error(yyextra, OFF(), "stray byte-order mark"); }
+.                    { char msg[64];
+                       unsigned char c = (unsigned char)yytext[0];
+                       if (c >= 32 && c < 127)
+                         snprintf(msg, sizeof msg, "stray character '%c'", c);
+                       else
+                         snprintf(msg, sizeof msg, "stray byte 0x%02x", c);
+                       lex_error(yyextra, OFF(), msg); }
+
+%%
+
+/* Lexing stops reporting after this many errors in one file: a binary
+ * file given as a scene would otherwise print one message per byte. */
+#define LEX_MAX_ERRORS 10
+
+static void emit(struct lex_state *s, int kind, uint32_t off) {
+  srcfile *f = s->file;
+  if (f->n_tok == s->cap) {
+    s->cap = s->cap ? s->cap * 2 : 1024;
+    f->kind = realloc(f->kind, s->cap * sizeof *f->kind);
+    f->pos = realloc(f->pos, s->cap * sizeof *f->pos);
+    if (!f->kind || !f->pos) abort();
+  }
+  f->kind[f->n_tok] = (uint16_t)kind;
+  f->pos[f->n_tok] = off;
+  f->n_tok++;
+}
+
+static int lex_errors;
+
+static void lex_error(struct lex_state *s, uint32_t off, const char *msg) {
+  s->ok = false;
+  if (++lex_errors <= LEX_MAX_ERRORS)
+    diag_error(((srcloc){s->file->id, off}), "%s", msg);
+}
+
+static void word(struct lex_state *s, const char *text, size_t len,
+                 uint32_t off) {
+  int kw = lex_keyword(text, len);
+  emit(s, kw ? kw : IDENT, off);
+}
+
+static void directive(struct lex_state *s, const char *text, size_t len,
+                      uint32_t off) {
+  const char *name = text + 1;
+  while (*name == ' ' || *name == '\t') name++;
+  size_t n = len - (size_t)(name - text);
+  int kw = lex_directive(name, n);
+  if (kw) {
+    emit(s, kw, off);
+    return;
+  }
+  char msg[96];
+  snprintf(msg, sizeof msg, "unknown directive '#%.*s'", (int)(n > 40 ? 40 : n),
+           name);
+  lex_error(s, off, msg);
+}
+
+bool lex_file(srcfile *f) {
+  yyscan_t scanner;
+  struct lex_state st = {f, f->text, 0, 0, 0, true};
+  lex_errors = 0;
+  if (lexer_lex_init_extra(&st, &scanner)) abort();
+  /* The text was allocated with two trailing NULs, as flex requires. */
+  YY_BUFFER_STATE buf = lexer__scan_buffer(f->text, f->len + 2, scanner);
+  if (!buf) abort();
+  lexer_lex(scanner);
+  lexer__delete_buffer(buf, scanner);
+  lexer_lex_destroy(scanner);
+  emit(&st, 0, f->len);
+  if (st.cap > f->n_tok) {
+    f->kind = realloc(f->kind, f->n_tok * sizeof *f->kind);
+    f->pos = realloc(f->pos, f->n_tok * sizeof *f->pos);
+  }
+  return st.ok;
+}

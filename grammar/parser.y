@@ -1,0 +1,1037 @@
+/* The scene-language grammar.
+ *
+ * A pure, pull-mode bison parser.  Its yylex is the token source
+ * (src/lang/source.c), not flex: flex filled each file's token array once,
+ * the source hands the tokens on after resolving directives and macros.
+ *
+ * Several entry points share this grammar, each selected by a leading
+ * pseudo-token (START_...): the whole scene, a #declare value, a directive
+ * condition, a macro argument.  The source runs a nested parse through one
+ * of them when it meets a directive; pure parsers are reentrant, so that
+ * may happen while an outer parse waits for its next token.
+ *
+ * Timing matters.  A statement's action runs when bison reduces it, and
+ * bison reduces without reading a lookahead token only in states with a
+ * single possible action ("consistent" states).  Every statement and every
+ * entry rule therefore ends on a token after which nothing else can
+ * follow: `;` for float, vector, colour and string declarations (as
+ * POV-Ray requires) and the closing `}` of a block.  So the source reaches
+ * the next directive only after the statement before it has been
+ * evaluated.  tests/lang pins this (declare-then-if).
+ *
+ * Expressions are evaluated as they are reduced (expr.c), the way POV-Ray
+ * evaluates them while it reads them: a function call is reduced at its
+ * `)`, before the next token is read, so rand() calls happen in the same
+ * order as in POV-Ray even next to directives.
+ *
+ * Keywords: every keyword of POV-Ray 3.7 is declared below with its
+ * spelling as the token's alias.  The lexer builds its keyword table from
+ * these aliases (lex_keyword, at the end of this file), so this is the
+ * only list of keywords.  Keywords that scry does not implement yet are
+ * still reserved, as in POV-Ray, and produce "unexpected 'keyword'".
+ */
+
+%code top {
+#include <config.h>
+}
+
+%code requires {
+#include "lang/ast.h"
+#include "lang/diag.h"
+#include "lang/value.h"
+struct lang;
+}
+
+%code provides {
+/* Keyword and directive tokens are declared as two contiguous ranges, in
+ * this file's order; new keywords go inside them. */
+#define FIRST_KEYWORD_TOKEN K_AA_LEVEL
+#define LAST_KEYWORD_TOKEN K_Z
+#define FIRST_DIRECTIVE_TOKEN D_BREAK
+#define LAST_DIRECTIVE_TOKEN D_WRITE
+
+void parser_init(void);
+int parser_run(struct lang *L);
+}
+
+%code {
+#include <stdlib.h>
+#include <string.h>
+
+#include "lang/eval.h"
+#include "lang/expr.h"
+#include "lang/lang.h"
+#include "lang/lex.h"
+
+/* A node's location is that of its first token; an empty rule takes the
+ * location of the token before it. */
+#define YYLLOC_DEFAULT(cur, rhs, n)                                           \
+  do {                                                                        \
+    (cur) = (n) ? YYRHSLOC(rhs, 1) : YYRHSLOC(rhs, 0);                        \
+  } while (0)
+
+/* The parser's stacks start small and grow on the heap: nested parses
+ * run inside each other, and a large stack frame each would limit how
+ * deeply macros can call each other. */
+#define YYINITDEPTH 32
+#define YYSTACK_USE_ALLOCA 0
+
+static int yylex(YYSTYPE *lval, srcloc *loc, struct lang *L);
+static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
+
+#define V1(a) ((value[]){(a)})
+#define V2(a, b) ((value[]){(a), (b)})
+#define L1(a) ((srcloc[]){(a)})
+#define L2(a, b) ((srcloc[]){(a), (b)})
+}
+
+%define api.pure full
+%define api.location.type {srcloc}
+%define parse.error custom
+%locations
+%param {struct lang *L}
+
+/* No conflicts are allowed.  The optional commas of POV-Ray's syntax
+ * (`sphere { <0,0,0> 1 }` is legal) would make every expression followed
+ * by another one ambiguous on `+` and `-`; POV-Ray reads `<1,2,3> -4` as
+ * one expression, and so do we: `expr: sum` has the lowest precedence, so
+ * bison shifts the operator instead of ending the expression. */
+%expect 0
+
+%union {
+  double num;
+  value val;
+  ast *node;
+  ast_list list;
+  uint32_t sym;
+  int tok;
+}
+
+%token END 0 "end of file"
+%token <num> NUMBER "number"
+%token <val> STRING "string literal"
+%token <sym> IDENT "undeclared identifier"
+%token <val> NUM_ID "float, vector or color identifier"
+%token <val> STRING_ID "string identifier"
+%token <val> OBJECT_ID "object identifier"
+%token <val> TEXTURE_ID "texture identifier"
+%token <val> PIGMENT_ID "pigment identifier"
+%token <val> FINISH_ID "finish identifier"
+%token <val> INTERIOR_ID "interior identifier"
+%token <val> TRANSFORM_ID "transform identifier"
+%token <val> CAMERA_ID "camera identifier"
+%token <val> MACRO_ID "macro identifier"
+%token LE "<=" GE ">=" NE "!="
+
+/* Entry points (never in a file). */
+%token START_SCENE START_DECL START_COND START_ARG START_FLOAT
+%token START_STRING START_FOR
+
+/* Directives.  The token source consumes them; the parser never sees one
+ * (a directive the source does not know reaches the parser and is
+ * reported as unexpected). */
+%token D_BREAK "#break" D_CASE "#case" D_DEBUG "#debug" D_DECLARE "#declare"
+%token D_DEFAULT "#default" D_ELSE "#else" D_ELSEIF "#elseif" D_END "#end"
+%token D_ERROR "#error" D_FCLOSE "#fclose" D_FOPEN "#fopen" D_FOR "#for"
+%token D_IF "#if" D_IFDEF "#ifdef" D_IFNDEF "#ifndef" D_INCLUDE "#include"
+%token D_LOCAL "#local" D_MACRO "#macro" D_RANGE "#range" D_READ "#read"
+%token D_RENDER "#render" D_STATISTICS "#statistics" D_SWITCH "#switch"
+%token D_UNDEF "#undef" D_VERSION "#version" D_WARNING "#warning"
+%token D_WHILE "#while" D_WRITE "#write"
+
+/* Keywords of POV-Ray 3.7 (reference 3.3.1.2). */
+%token K_AA_LEVEL "aa_level" K_AA_THRESHOLD "aa_threshold" K_ABS "abs"
+%token K_ABSORPTION "absorption" K_ACCURACY "accuracy" K_ACOS "acos"
+%token K_ACOSH "acosh" K_ADAPTIVE "adaptive" K_ADC_BAILOUT "adc_bailout"
+%token K_AGATE "agate" K_AGATE_TURB "agate_turb" K_ALBEDO "albedo" K_ALL "all"
+%token K_ALL_INTERSECTIONS "all_intersections" K_ALPHA "alpha"
+%token K_ALTITUDE "altitude" K_ALWAYS_SAMPLE "always_sample"
+%token K_AMBIENT "ambient" K_AMBIENT_LIGHT "ambient_light" K_ANGLE "angle"
+%token K_AOI "aoi" K_APERTURE "aperture" K_APPEND "append"
+%token K_ARC_ANGLE "arc_angle" K_AREA_ILLUMINATION "area_illumination"
+%token K_AREA_LIGHT "area_light" K_ARRAY "array" K_ASC "asc" K_ASCII "ascii"
+%token K_ASIN "asin" K_ASINH "asinh" K_ASSUMED_GAMMA "assumed_gamma"
+%token K_ATAN "atan" K_ATAN2 "atan2" K_ATANH "atanh" K_AUTOSTOP "autostop"
+%token K_AVERAGE "average" K_B_SPLINE "b_spline" K_BACKGROUND "background"
+%token K_BEZIER_SPLINE "bezier_spline" K_BICUBIC_PATCH "bicubic_patch"
+%token K_BITWISE_AND "bitwise_and" K_BITWISE_OR "bitwise_or"
+%token K_BITWISE_XOR "bitwise_xor" K_BLACK_HOLE "black_hole" K_BLOB "blob"
+%token K_BLUE "blue" K_BLUR_SAMPLES "blur_samples" K_BOKEH "bokeh"
+%token K_BOUNDED_BY "bounded_by" K_BOX "box" K_BOXED "boxed" K_BOZO "bozo"
+%token K_BREAK "break" K_BRICK "brick" K_BRICK_SIZE "brick_size"
+%token K_BRIGHTNESS "brightness" K_BRILLIANCE "brilliance"
+%token K_BUMP_MAP "bump_map" K_BUMP_SIZE "bump_size" K_BUMPS "bumps"
+%token K_CAMERA "camera" K_CASE "case" K_CAUSTICS "caustics" K_CEIL "ceil"
+%token K_CELLS "cells" K_CHARSET "charset" K_CHECKER "checker" K_CHR "chr"
+%token K_CIRCULAR "circular" K_CLIPPED_BY "clipped_by" K_CLOCK "clock"
+%token K_CLOCK_DELTA "clock_delta" K_CLOCK_ON "clock_on" K_COLLECT "collect"
+%token K_COLOR "color" K_COLOR_MAP "color_map" K_COMPONENT "component"
+%token K_COMPOSITE "composite" K_CONCAT "concat" K_CONE "cone"
+%token K_CONFIDENCE "confidence" K_CONIC_SWEEP "conic_sweep"
+%token K_CONSERVE_ENERGY "conserve_energy" K_CONTAINED_BY "contained_by"
+%token K_CONTROL0 "control0" K_CONTROL1 "control1" K_COORDS "coords"
+%token K_COS "cos" K_COSH "cosh" K_COUNT "count" K_CRACKLE "crackle"
+%token K_CRAND "crand" K_CUBE "cube" K_CUBIC "cubic"
+%token K_CUBIC_SPLINE "cubic_spline" K_CUBIC_WAVE "cubic_wave"
+%token K_CUTAWAY_TEXTURES "cutaway_textures" K_CYLINDER "cylinder"
+%token K_CYLINDRICAL "cylindrical" K_DATETIME "datetime" K_DEBUG "debug"
+%token K_DECLARE "declare" K_DEFAULT "default" K_DEFINED "defined"
+%token K_DEGREES "degrees" K_DENSITY "density" K_DENSITY_FILE "density_file"
+%token K_DENSITY_MAP "density_map" K_DENTS "dents" K_DEPRECATED "deprecated"
+%token K_DF3 "df3" K_DIFFERENCE "difference" K_DIFFUSE "diffuse"
+%token K_DIMENSION_SIZE "dimension_size" K_DIMENSIONS "dimensions"
+%token K_DIRECTION "direction" K_DISC "disc" K_DISPERSION "dispersion"
+%token K_DISPERSION_SAMPLES "dispersion_samples" K_DIST_EXP "dist_exp"
+%token K_DISTANCE "distance" K_DIV "div"
+%token K_DOUBLE_ILLUMINATE "double_illuminate" K_ECCENTRICITY "eccentricity"
+%token K_ELSE "else" K_ELSEIF "elseif" K_EMISSION "emission" K_END "end"
+%token K_ERROR "error" K_ERROR_BOUND "error_bound" K_EVALUATE "evaluate"
+%token K_EXP "exp" K_EXPAND_THRESHOLDS "expand_thresholds"
+%token K_EXPONENT "exponent" K_EXTERIOR "exterior" K_EXTINCTION "extinction"
+%token K_FACE_INDICES "face_indices" K_FACETS "facets"
+%token K_FADE_COLOR "fade_color" K_FADE_DISTANCE "fade_distance"
+%token K_FADE_POWER "fade_power" K_FALLOFF "falloff"
+%token K_FALLOFF_ANGLE "falloff_angle" K_FALSE "false" K_FCLOSE "fclose"
+%token K_FILE_EXISTS "file_exists" K_FILTER "filter"
+%token K_FINAL_CLOCK "final_clock" K_FINAL_FRAME "final_frame"
+%token K_FINISH "finish" K_FISHEYE "fisheye" K_FLATNESS "flatness"
+%token K_FLIP "flip" K_FLOOR "floor" K_FOCAL_POINT "focal_point" K_FOG "fog"
+%token K_FOG_ALT "fog_alt" K_FOG_OFFSET "fog_offset" K_FOG_TYPE "fog_type"
+%token K_FOPEN "fopen" K_FOR "for" K_FORM "form" K_FRAME_NUMBER "frame_number"
+%token K_FREQUENCY "frequency" K_FRESNEL "fresnel" K_FUNCTION "function"
+%token K_GAMMA "gamma" K_GATHER "gather" K_GIF "gif"
+%token K_GLOBAL_LIGHTS "global_lights" K_GLOBAL_SETTINGS "global_settings"
+%token K_GRADIENT "gradient" K_GRANITE "granite" K_GRAY "gray"
+%token K_GRAY_THRESHOLD "gray_threshold" K_GREEN "green"
+%token K_HEIGHT_FIELD "height_field" K_HEXAGON "hexagon"
+%token K_HF_GRAY_16 "hf_gray_16" K_HIERARCHY "hierarchy" K_HOLLOW "hollow"
+%token K_HYPERCOMPLEX "hypercomplex" K_IF "if" K_IFDEF "ifdef" K_IFF "iff"
+%token K_IFNDEF "ifndef" K_IMAGE_HEIGHT "image_height" K_IMAGE_MAP "image_map"
+%token K_IMAGE_PATTERN "image_pattern" K_IMAGE_WIDTH "image_width"
+%token K_IMPORTANCE "importance" K_INCLUDE "include"
+%token K_INITIAL_CLOCK "initial_clock" K_INITIAL_FRAME "initial_frame"
+%token K_INPUT_FILE_NAME "input_file_name" K_INSIDE "inside"
+%token K_INSIDE_VECTOR "inside_vector" K_INT "int" K_INTERIOR "interior"
+%token K_INTERIOR_TEXTURE "interior_texture" K_INTERNAL "internal"
+%token K_INTERPOLATE "interpolate" K_INTERSECTION "intersection"
+%token K_INTERVALS "intervals" K_INVERSE "inverse" K_IOR "ior" K_IRID "irid"
+%token K_IRID_WAVELENGTH "irid_wavelength" K_ISOSURFACE "isosurface"
+%token K_JITTER "jitter" K_JPEG "jpeg" K_JULIA "julia"
+%token K_JULIA_FRACTAL "julia_fractal" K_LAMBDA "lambda" K_LATHE "lathe"
+%token K_LEOPARD "leopard" K_LIGHT_GROUP "light_group"
+%token K_LIGHT_SOURCE "light_source" K_LINEAR_SPLINE "linear_spline"
+%token K_LINEAR_SWEEP "linear_sweep" K_LN "ln" K_LOAD_FILE "load_file"
+%token K_LOCAL "local" K_LOCATION "location" K_LOG "log" K_LOOK_AT "look_at"
+%token K_LOOKS_LIKE "looks_like" K_LOW_ERROR_FACTOR "low_error_factor"
+%token K_MACRO "macro" K_MAGNET "magnet" K_MAJOR_RADIUS "major_radius"
+%token K_MANDEL "mandel" K_MAP_TYPE "map_type" K_MARBLE "marble"
+%token K_MATERIAL "material" K_MATERIAL_MAP "material_map" K_MATRIX "matrix"
+%token K_MAX "max" K_MAX_EXTENT "max_extent" K_MAX_GRADIENT "max_gradient"
+%token K_MAX_INTERSECTIONS "max_intersections" K_MAX_ITERATION "max_iteration"
+%token K_MAX_SAMPLE "max_sample" K_MAX_TRACE "max_trace"
+%token K_MAX_TRACE_LEVEL "max_trace_level" K_MAXIMUM_REUSE "maximum_reuse"
+%token K_MEDIA "media" K_MEDIA_ATTENUATION "media_attenuation"
+%token K_MEDIA_INTERACTION "media_interaction" K_MERGE "merge" K_MESH "mesh"
+%token K_MESH2 "mesh2" K_METALLIC "metallic" K_METHOD "method"
+%token K_METRIC "metric" K_MIN "min" K_MIN_EXTENT "min_extent"
+%token K_MINIMUM_REUSE "minimum_reuse" K_MM_PER_UNIT "mm_per_unit" K_MOD "mod"
+%token K_MORTAR "mortar" K_NATURAL_SPLINE "natural_spline"
+%token K_NEAREST_COUNT "nearest_count" K_NO "no"
+%token K_NO_BUMP_SCALE "no_bump_scale" K_NO_IMAGE "no_image"
+%token K_NO_RADIOSITY "no_radiosity" K_NO_REFLECTION "no_reflection"
+%token K_NO_SHADOW "no_shadow" K_NOISE_GENERATOR "noise_generator"
+%token K_NORMAL "normal" K_NORMAL_INDICES "normal_indices"
+%token K_NORMAL_MAP "normal_map" K_NORMAL_VECTORS "normal_vectors" K_NOW "now"
+%token K_NUMBER_OF_WAVES "number_of_waves" K_OBJECT "object"
+%token K_OCTAVES "octaves" K_OFF "off" K_OFFSET "offset" K_OMEGA "omega"
+%token K_OMNIMAX "omnimax" K_ON "on" K_ONCE "once" K_ONION "onion"
+%token K_OPEN "open" K_ORIENT "orient" K_ORIENTATION "orientation"
+%token K_ORTHOGRAPHIC "orthographic" K_OVUS "ovus" K_PANORAMIC "panoramic"
+%token K_PARALLEL "parallel" K_PARAMETRIC "parametric"
+%token K_PASS_THROUGH "pass_through" K_PATTERN "pattern" K_PAVEMENT "pavement"
+%token K_PERSPECTIVE "perspective" K_PGM "pgm" K_PHASE "phase" K_PHONG "phong"
+%token K_PHONG_SIZE "phong_size" K_PHOTONS "photons" K_PI "pi"
+%token K_PIGMENT "pigment" K_PIGMENT_MAP "pigment_map"
+%token K_PIGMENT_PATTERN "pigment_pattern" K_PLANAR "planar" K_PLANE "plane"
+%token K_PNG "png" K_POINT_AT "point_at" K_POLY "poly" K_POLY_WAVE "poly_wave"
+%token K_POLYGON "polygon" K_POLYNOMIAL "polynomial" K_POT "pot" K_POW "pow"
+%token K_PPM "ppm" K_PRECISION "precision" K_PRECOMPUTE "precompute"
+%token K_PREMULTIPLIED "premultiplied" K_PRETRACE_END "pretrace_end"
+%token K_PRETRACE_START "pretrace_start" K_PRISM "prism" K_PROD "prod"
+%token K_PROJECTED_THROUGH "projected_through" K_PWR "pwr"
+%token K_QUADRATIC_SPLINE "quadratic_spline" K_QUADRIC "quadric"
+%token K_QUARTIC "quartic" K_QUATERNION "quaternion"
+%token K_QUICK_COLOR "quick_color" K_QUILTED "quilted" K_RADIAL "radial"
+%token K_RADIANS "radians" K_RADIOSITY "radiosity" K_RADIUS "radius"
+%token K_RAINBOW "rainbow" K_RAMP_WAVE "ramp_wave" K_RAND "rand"
+%token K_RANGE "range" K_RATIO "ratio" K_READ "read" K_RECIPROCAL "reciprocal"
+%token K_RECURSION_LIMIT "recursion_limit" K_RED "red"
+%token K_REFLECTION "reflection" K_REFLECTION_EXPONENT "reflection_exponent"
+%token K_REFRACTION "refraction" K_RENDER "render" K_REPEAT "repeat"
+%token K_RGB "rgb" K_RGBF "rgbf" K_RGBFT "rgbft" K_RGBT "rgbt" K_RIGHT "right"
+%token K_RIPPLES "ripples" K_ROTATE "rotate" K_ROUGHNESS "roughness"
+%token K_SAMPLES "samples" K_SAVE_FILE "save_file" K_SCALE "scale"
+%token K_SCALLOP_WAVE "scallop_wave" K_SCATTERING "scattering" K_SEED "seed"
+%token K_SELECT "select" K_SHADOWLESS "shadowless" K_SIN "sin"
+%token K_SINE_WAVE "sine_wave" K_SINH "sinh" K_SINT16BE "sint16be"
+%token K_SINT16LE "sint16le" K_SINT32BE "sint32be" K_SINT32LE "sint32le"
+%token K_SINT8 "sint8" K_SIZE "size" K_SKY "sky" K_SKY_SPHERE "sky_sphere"
+%token K_SLICE "slice" K_SLOPE "slope" K_SLOPE_MAP "slope_map"
+%token K_SMOOTH "smooth" K_SMOOTH_TRIANGLE "smooth_triangle" K_SOLID "solid"
+%token K_SOR "sor" K_SPACING "spacing" K_SPECULAR "specular" K_SPHERE "sphere"
+%token K_SPHERE_SWEEP "sphere_sweep" K_SPHERICAL "spherical"
+%token K_SPIRAL1 "spiral1" K_SPIRAL2 "spiral2" K_SPLINE "spline"
+%token K_SPLIT_UNION "split_union" K_SPOTLIGHT "spotlight" K_SPOTTED "spotted"
+%token K_SQR "sqr" K_SQRT "sqrt" K_SQUARE "square" K_SRGB "srgb"
+%token K_SRGBF "srgbf" K_SRGBFT "srgbft" K_SRGBT "srgbt"
+%token K_STATISTICS "statistics" K_STR "str" K_STRCMP "strcmp"
+%token K_STRENGTH "strength" K_STRLEN "strlen" K_STRLWR "strlwr"
+%token K_STRUPR "strupr" K_STURM "sturm" K_SUBSTR "substr"
+%token K_SUBSURFACE "subsurface" K_SUM "sum" K_SUPERELLIPSOID "superellipsoid"
+%token K_SWITCH "switch" K_SYS "sys" K_T "t" K_TAN "tan" K_TANH "tanh"
+%token K_TARGET "target" K_TEXT "text" K_TEXTURE "texture"
+%token K_TEXTURE_LIST "texture_list" K_TEXTURE_MAP "texture_map" K_TGA "tga"
+%token K_THICKNESS "thickness" K_THRESHOLD "threshold" K_TIFF "tiff"
+%token K_TIGHTNESS "tightness" K_TILE2 "tile2" K_TILES "tiles"
+%token K_TILING "tiling" K_TOLERANCE "tolerance" K_TOROIDAL "toroidal"
+%token K_TORUS "torus" K_TRACE "trace" K_TRANSFORM "transform"
+%token K_TRANSLATE "translate" K_TRANSLUCENCY "translucency"
+%token K_TRANSMIT "transmit" K_TRIANGLE "triangle"
+%token K_TRIANGLE_WAVE "triangle_wave" K_TRIANGULAR "triangular" K_TRUE "true"
+%token K_TTF "ttf" K_TURB_DEPTH "turb_depth" K_TURBULENCE "turbulence"
+%token K_TYPE "type" K_U "u" K_U_STEPS "u_steps" K_UINT16BE "uint16be"
+%token K_UINT16LE "uint16le" K_UINT8 "uint8"
+%token K_ULTRA_WIDE_ANGLE "ultra_wide_angle" K_UNDEF "undef" K_UNION "union"
+%token K_UP "up" K_USE_ALPHA "use_alpha" K_USE_COLOR "use_color"
+%token K_USE_INDEX "use_index" K_UTF8 "utf8" K_UV_INDICES "uv_indices"
+%token K_UV_MAPPING "uv_mapping" K_UV_VECTORS "uv_vectors" K_V "v"
+%token K_V_STEPS "v_steps" K_VAL "val" K_VARIANCE "variance"
+%token K_VAXIS_ROTATE "vaxis_rotate" K_VCROSS "vcross" K_VDOT "vdot"
+%token K_VERSION "version" K_VERTEX_VECTORS "vertex_vectors"
+%token K_VLENGTH "vlength" K_VNORMALIZE "vnormalize" K_VROTATE "vrotate"
+%token K_VSTR "vstr" K_VTURBULENCE "vturbulence" K_WARNING "warning"
+%token K_WARP "warp" K_WATER_LEVEL "water_level" K_WAVES "waves"
+%token K_WHILE "while" K_WIDTH "width" K_WOOD "wood" K_WRINKLES "wrinkles"
+%token K_WRITE "write" K_X "x" K_Y "y" K_YES "yes" K_Z "z"
+
+%type <val> expr sum term unary postfix primary vector full logic rel
+%type <val> colour colour_head colour2 rgb_form kw_colour string opt_num
+%type <val> decl_value arg_value any_id
+%type <node> object shape csg object_ref light transformation texture
+%type <node> pigment finish interior object_mod camera camera_item
+%type <node> texture_item finish_item interior_item light_item gs_item
+%type <node> refl_item transform_item colour_item
+%type <list> object_mods csg_kids texture_items finish_items interior_items
+%type <list> light_items camera_items gs_items refl_items transform_items
+%type <list> colour_items texture_head pigment_head finish_head interior_head
+%type <list> camera_head transform_head pigment_items args arg_list
+%type <tok> num_fn str_fn const_kw member rel_op
+%type <node> arg transform_block
+
+%precedence OPT_COMMA
+%precedence '+' '-'
+
+%%
+
+/* ---- Entry points ---------------------------------------------------- */
+
+start:
+  START_SCENE scene
+| START_DECL decl_value       { L->result = $2; YYACCEPT; }
+| START_COND '(' full ')'     { L->result = $3; YYACCEPT; }
+| START_ARG arg_value ','     { L->result = $2; L->result_term = ','; YYACCEPT; }
+| START_ARG arg_value ')'     { L->result = $2; L->result_term = ')'; YYACCEPT; }
+| START_FLOAT expr ';'        { L->result = $2; YYACCEPT; }
+| START_STRING string         { L->result = $2; YYACCEPT; }
+| START_FOR expr ',' expr ')' { L->result = expr_pack(L, @2, 2, V2($2, $4)); YYACCEPT; }
+| START_FOR expr ',' expr ',' expr ')'
+    { L->result = expr_pack(L, @2, 3, (value[]){$2, $4, $6}); YYACCEPT; }
+;
+
+/* #declare NAME = value: numbers, vectors and colours end with `;`; a
+ * string or a block ends where it is complete (the source consumes an
+ * optional `;` after it). */
+decl_value:
+  colour ';'                  { $$ = $1; }
+| string
+| object                      { $$ = eval_object_value(L, $1); }
+| texture                     { $$ = eval_texture_value(L, $1); }
+| pigment                     { $$ = eval_pigment_value(L, $1); }
+| finish                      { $$ = eval_finish_value(L, $1); }
+| interior                    { $$ = eval_interior_value(L, $1); }
+| camera                      { $$ = eval_camera_value(L, $1); }
+| transform_block             { $$ = eval_transform_value(L, $1); }
+| any_id
+;
+
+arg_value:
+  colour
+| string
+| object                      { $$ = eval_object_value(L, $1); }
+| texture                     { $$ = eval_texture_value(L, $1); }
+| pigment                     { $$ = eval_pigment_value(L, $1); }
+| finish                      { $$ = eval_finish_value(L, $1); }
+| interior                    { $$ = eval_interior_value(L, $1); }
+| camera                      { $$ = eval_camera_value(L, $1); }
+| transform_block             { $$ = eval_transform_value(L, $1); }
+| any_id
+;
+
+/* Identifiers of scene things used whole, as in #declare A = B; */
+any_id:
+  OBJECT_ID | TEXTURE_ID | PIGMENT_ID | FINISH_ID | INTERIOR_ID
+| TRANSFORM_ID | CAMERA_ID
+;
+
+/* ---- The scene ------------------------------------------------------- */
+
+scene:
+  %empty
+| scene scene_item
+;
+
+scene_item:
+  object                      { eval_statement(L, $1); }
+| camera                      { eval_statement(L, $1); }
+| K_GLOBAL_SETTINGS '{' gs_items '}'
+    { eval_statement(L, ast_block(L, K_GLOBAL_SETTINGS, @1, 0, NULL, NULL, $3)); }
+| K_BACKGROUND '{' colour '}'
+    { eval_statement(L, ast_block(L, K_BACKGROUND, @1, 1, V1($3), L1(@3), ast_list_empty())); }
+;
+
+/* ---- Objects --------------------------------------------------------- */
+
+object:
+  shape
+| csg
+| object_ref
+| light
+;
+
+opt_comma:
+  %empty %prec OPT_COMMA
+| ','
+;
+
+shape:
+  K_SPHERE '{' expr opt_comma expr object_mods '}'
+    { $$ = ast_block(L, K_SPHERE, @1, 2, V2($3, $5), L2(@3, @5), $6); }
+| K_PLANE '{' expr opt_comma expr object_mods '}'
+    { $$ = ast_block(L, K_PLANE, @1, 2, V2($3, $5), L2(@3, @5), $6); }
+| K_BOX '{' expr opt_comma expr object_mods '}'
+    { $$ = ast_block(L, K_BOX, @1, 2, V2($3, $5), L2(@3, @5), $6); }
+;
+
+/* POV-Ray reads a CSG's children first, then its modifiers. */
+csg:
+  K_UNION '{' csg_kids object_mods '}'
+    { $$ = ast_block(L, K_UNION, @1, 0, NULL, NULL, ast_list_join($3, $4)); }
+;
+
+csg_kids:
+  %empty                      { $$ = ast_list_empty(); }
+| csg_kids object             { $$ = ast_list_add($1, $2); }
+;
+
+object_ref:
+  K_OBJECT '{' OBJECT_ID object_mods '}'
+    { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
+| K_OBJECT '{' object object_mods '}'
+    { $$ = ast_block(L, K_OBJECT, @1, 0, NULL, NULL, ast_list_join(ast_list_one($3), $4)); }
+;
+
+light:
+  K_LIGHT_SOURCE '{' expr opt_comma colour light_items '}'
+    { $$ = ast_block(L, K_LIGHT_SOURCE, @1, 2, V2($3, $5), L2(@3, @5), $6); }
+;
+
+light_items:
+  %empty                      { $$ = ast_list_empty(); }
+| light_items light_item      { $$ = ast_list_add($1, $2); }
+;
+
+light_item:
+  K_SHADOWLESS                { $$ = ast_new(L, K_SHADOWLESS, @1, 0, NULL, NULL); }
+| K_FADE_DISTANCE expr        { $$ = ast_new(L, K_FADE_DISTANCE, @1, 1, V1($2), L1(@2)); }
+| K_FADE_POWER expr           { $$ = ast_new(L, K_FADE_POWER, @1, 1, V1($2), L1(@2)); }
+| kw_colour                   { $$ = ast_new(L, K_COLOR, @1, 1, V1($1), L1(@1)); }
+| transformation
+;
+
+object_mods:
+  %empty                      { $$ = ast_list_empty(); }
+| object_mods object_mod      { $$ = ast_list_add($1, $2); }
+;
+
+object_mod:
+  transformation
+| texture
+| pigment
+| finish
+| interior
+| K_NO_SHADOW                 { $$ = ast_new(L, K_NO_SHADOW, @1, 0, NULL, NULL); }
+| K_HOLLOW opt_num            { $$ = ast_new(L, K_HOLLOW, @1, 1, V1($2), L1(@1)); }
+;
+
+/* An optional number after a keyword (`hollow`, `hollow off`,
+ * `metallic 0.5`); absent means 1 (on). */
+opt_num:
+  %empty                      { $$ = value_float(1); }
+| expr
+;
+
+/* ---- Transformations ------------------------------------------------- */
+
+transformation:
+  K_TRANSLATE expr            { $$ = ast_new(L, K_TRANSLATE, @1, 1, V1($2), L1(@2)); }
+| K_ROTATE expr               { $$ = ast_new(L, K_ROTATE, @1, 1, V1($2), L1(@2)); }
+| K_SCALE expr                { $$ = ast_new(L, K_SCALE, @1, 1, V1($2), L1(@2)); }
+| K_MATRIX '<' expr ',' expr ',' expr ',' expr ',' expr ',' expr ','
+               expr ',' expr ',' expr ',' expr ',' expr ',' expr '>'
+    { $$ = ast_new(L, K_MATRIX, @1, 12,
+                   (value[]){$3, $5, $7, $9, $11, $13, $15, $17, $19, $21, $23, $25},
+                   (srcloc[]){@3, @5, @7, @9, @11, @13, @15, @17, @19, @21, @23, @25}); }
+| K_TRANSFORM TRANSFORM_ID    { $$ = ast_new(L, AST_IDENT, @2, 1, V1($2), L1(@2)); }
+| transform_block
+;
+
+transform_block:
+  K_TRANSFORM '{' transform_head transform_items '}'
+    { $$ = ast_block(L, K_TRANSFORM, @1, 0, NULL, NULL, ast_list_join($3, $4)); }
+;
+
+transform_head:
+  %empty                      { $$ = ast_list_empty(); }
+| TRANSFORM_ID                { $$ = ast_list_one(ast_new(L, AST_IDENT, @1, 1, V1($1), L1(@1))); }
+;
+
+transform_items:
+  %empty                      { $$ = ast_list_empty(); }
+| transform_items transform_item { $$ = ast_list_add($1, $2); }
+;
+
+transform_item:
+  transformation
+| K_INVERSE                   { $$ = ast_new(L, K_INVERSE, @1, 0, NULL, NULL); }
+;
+
+/* ---- Textures -------------------------------------------------------- */
+
+texture:
+  K_TEXTURE '{' texture_head texture_items '}'
+    { $$ = ast_block(L, K_TEXTURE, @1, 0, NULL, NULL, ast_list_join($3, $4)); }
+;
+
+texture_head:
+  %empty                      { $$ = ast_list_empty(); }
+| TEXTURE_ID                  { $$ = ast_list_one(ast_new(L, AST_IDENT, @1, 1, V1($1), L1(@1))); }
+;
+
+texture_items:
+  %empty                      { $$ = ast_list_empty(); }
+| texture_items texture_item  { $$ = ast_list_add($1, $2); }
+;
+
+texture_item:
+  pigment
+| finish
+| transformation
+;
+
+pigment:
+  K_PIGMENT '{' pigment_head pigment_items '}'
+    { $$ = ast_block(L, K_PIGMENT, @1, 0, NULL, NULL, ast_list_join($3, $4)); }
+;
+
+pigment_head:
+  %empty                      { $$ = ast_list_empty(); }
+| PIGMENT_ID                  { $$ = ast_list_one(ast_new(L, AST_IDENT, @1, 1, V1($1), L1(@1))); }
+| colour                      { $$ = ast_list_one(ast_new(L, AST_COLOUR, @1, 1, V1($1), L1(@1))); }
+;
+
+pigment_items:
+  %empty                      { $$ = ast_list_empty(); }
+| pigment_items transformation { $$ = ast_list_add($1, $2); }
+;
+
+finish:
+  K_FINISH '{' finish_head finish_items '}'
+    { $$ = ast_block(L, K_FINISH, @1, 0, NULL, NULL, ast_list_join($3, $4)); }
+;
+
+finish_head:
+  %empty                      { $$ = ast_list_empty(); }
+| FINISH_ID                   { $$ = ast_list_one(ast_new(L, AST_IDENT, @1, 1, V1($1), L1(@1))); }
+;
+
+finish_items:
+  %empty                      { $$ = ast_list_empty(); }
+| finish_items finish_item    { $$ = ast_list_add($1, $2); }
+;
+
+finish_item:
+  K_AMBIENT colour            { $$ = ast_new(L, K_AMBIENT, @1, 1, V1($2), L1(@2)); }
+| K_EMISSION colour           { $$ = ast_new(L, K_EMISSION, @1, 1, V1($2), L1(@2)); }
+| K_DIFFUSE expr              { $$ = ast_new(L, K_DIFFUSE, @1, 1, V1($2), L1(@2)); }
+| K_BRILLIANCE expr           { $$ = ast_new(L, K_BRILLIANCE, @1, 1, V1($2), L1(@2)); }
+| K_PHONG expr                { $$ = ast_new(L, K_PHONG, @1, 1, V1($2), L1(@2)); }
+| K_PHONG_SIZE expr           { $$ = ast_new(L, K_PHONG_SIZE, @1, 1, V1($2), L1(@2)); }
+| K_SPECULAR expr             { $$ = ast_new(L, K_SPECULAR, @1, 1, V1($2), L1(@2)); }
+| K_ROUGHNESS expr            { $$ = ast_new(L, K_ROUGHNESS, @1, 1, V1($2), L1(@2)); }
+| K_METALLIC opt_num          { $$ = ast_new(L, K_METALLIC, @1, 1, V1($2), L1(@1)); }
+| K_REFLECTION colour         { $$ = ast_new(L, K_REFLECTION, @1, 1, V1($2), L1(@2)); }
+| K_REFLECTION '{' colour refl_items '}'
+    { $$ = ast_block(L, K_REFLECTION, @1, 1, V1($3), L1(@3), $4); }
+| K_REFLECTION '{' colour opt_comma colour2 refl_items '}'
+    { $$ = ast_block(L, K_REFLECTION, @1, 2, V2($3, $5), L2(@3, @5), $6); }
+| K_REFLECTION_EXPONENT expr  { $$ = ast_new(L, K_REFLECTION_EXPONENT, @1, 1, V1($2), L1(@2)); }
+| K_CONSERVE_ENERGY opt_num   { $$ = ast_new(L, K_CONSERVE_ENERGY, @1, 1, V1($2), L1(@1)); }
+;
+
+refl_items:
+  %empty                      { $$ = ast_list_empty(); }
+| refl_items refl_item        { $$ = ast_list_add($1, $2); }
+;
+
+refl_item:
+  K_FRESNEL opt_num           { $$ = ast_new(L, K_FRESNEL, @1, 1, V1($2), L1(@1)); }
+| K_FALLOFF expr              { $$ = ast_new(L, K_FALLOFF, @1, 1, V1($2), L1(@2)); }
+| K_EXPONENT expr             { $$ = ast_new(L, K_EXPONENT, @1, 1, V1($2), L1(@2)); }
+| K_METALLIC opt_num          { $$ = ast_new(L, K_METALLIC, @1, 1, V1($2), L1(@1)); }
+;
+
+interior:
+  K_INTERIOR '{' interior_head interior_items '}'
+    { $$ = ast_block(L, K_INTERIOR, @1, 0, NULL, NULL, ast_list_join($3, $4)); }
+;
+
+interior_head:
+  %empty                      { $$ = ast_list_empty(); }
+| INTERIOR_ID                 { $$ = ast_list_one(ast_new(L, AST_IDENT, @1, 1, V1($1), L1(@1))); }
+;
+
+interior_items:
+  %empty                      { $$ = ast_list_empty(); }
+| interior_items interior_item { $$ = ast_list_add($1, $2); }
+;
+
+interior_item:
+  K_IOR expr                  { $$ = ast_new(L, K_IOR, @1, 1, V1($2), L1(@2)); }
+| K_FADE_DISTANCE expr        { $$ = ast_new(L, K_FADE_DISTANCE, @1, 1, V1($2), L1(@2)); }
+| K_FADE_POWER expr           { $$ = ast_new(L, K_FADE_POWER, @1, 1, V1($2), L1(@2)); }
+| K_FADE_COLOR colour         { $$ = ast_new(L, K_FADE_COLOR, @1, 1, V1($2), L1(@2)); }
+;
+
+/* ---- Camera and global settings -------------------------------------- */
+
+camera:
+  K_CAMERA '{' camera_head camera_items '}'
+    { $$ = ast_block(L, K_CAMERA, @1, 0, NULL, NULL, ast_list_join($3, $4)); }
+;
+
+camera_head:
+  %empty                      { $$ = ast_list_empty(); }
+| CAMERA_ID                   { $$ = ast_list_one(ast_new(L, AST_IDENT, @1, 1, V1($1), L1(@1))); }
+;
+
+camera_items:
+  %empty                      { $$ = ast_list_empty(); }
+| camera_items camera_item    { $$ = ast_list_add($1, $2); }
+;
+
+camera_item:
+  K_PERSPECTIVE               { $$ = ast_new(L, K_PERSPECTIVE, @1, 0, NULL, NULL); }
+| K_ORTHOGRAPHIC              { $$ = ast_new(L, K_ORTHOGRAPHIC, @1, 0, NULL, NULL); }
+| K_LOCATION expr             { $$ = ast_new(L, K_LOCATION, @1, 1, V1($2), L1(@2)); }
+| K_LOOK_AT expr              { $$ = ast_new(L, K_LOOK_AT, @1, 1, V1($2), L1(@2)); }
+| K_DIRECTION expr            { $$ = ast_new(L, K_DIRECTION, @1, 1, V1($2), L1(@2)); }
+| K_UP expr                   { $$ = ast_new(L, K_UP, @1, 1, V1($2), L1(@2)); }
+| K_RIGHT expr                { $$ = ast_new(L, K_RIGHT, @1, 1, V1($2), L1(@2)); }
+| K_SKY expr                  { $$ = ast_new(L, K_SKY, @1, 1, V1($2), L1(@2)); }
+| K_ANGLE expr                { $$ = ast_new(L, K_ANGLE, @1, 1, V1($2), L1(@2)); }
+| transformation
+;
+
+gs_items:
+  %empty                      { $$ = ast_list_empty(); }
+| gs_items gs_item            { $$ = ast_list_add($1, $2); }
+;
+
+gs_item:
+  K_ASSUMED_GAMMA expr        { $$ = ast_new(L, K_ASSUMED_GAMMA, @1, 1, V1($2), L1(@2)); }
+| K_ASSUMED_GAMMA K_SRGB      { $$ = ast_new(L, K_SRGB, @1, 0, NULL, NULL); }
+| K_MAX_TRACE_LEVEL expr      { $$ = ast_new(L, K_MAX_TRACE_LEVEL, @1, 1, V1($2), L1(@2)); }
+| K_ADC_BAILOUT expr          { $$ = ast_new(L, K_ADC_BAILOUT, @1, 1, V1($2), L1(@2)); }
+| K_AMBIENT_LIGHT colour      { $$ = ast_new(L, K_AMBIENT_LIGHT, @1, 1, V1($2), L1(@2)); }
+| K_MAX_INTERSECTIONS expr    { $$ = ast_new(L, K_MAX_INTERSECTIONS, @1, 1, V1($2), L1(@2)); }
+| K_NUMBER_OF_WAVES expr      { $$ = ast_new(L, K_NUMBER_OF_WAVES, @1, 1, V1($2), L1(@2)); }
+| K_NOISE_GENERATOR expr      { $$ = ast_new(L, K_NOISE_GENERATOR, @1, 1, V1($2), L1(@2)); }
+| K_IRID_WAVELENGTH colour    { $$ = ast_new(L, K_IRID_WAVELENGTH, @1, 1, V1($2), L1(@2)); }
+| K_CHARSET K_ASCII           { $$ = ast_new(L, K_CHARSET, @1, 0, NULL, NULL); }
+| K_CHARSET K_UTF8            { $$ = ast_new(L, K_CHARSET, @1, 0, NULL, NULL); }
+| K_CHARSET K_SYS             { $$ = ast_new(L, K_CHARSET, @1, 0, NULL, NULL); }
+;
+
+/* ---- Colours --------------------------------------------------------- */
+
+/* COLOR: [color] (rgb... VECTOR | EXPRESSION | nothing) [red F | green F
+ * | blue F | filter F | transmit F]...  A plain expression keeps its own
+ * type (`#declare A = 5;` is a float); any colour keyword makes the
+ * result a colour. */
+colour:
+  colour_head colour_items    { $$ = expr_colour_items(L, $1, $2, false); }
+| colour_item colour_items    { $$ = expr_colour_items(L, value_colour(0, 0, 0, 0, 0),
+                                                      ast_list_join(ast_list_one($1), $2), true); }
+;
+
+/* The second colour of reflection { min max } may not start with a
+ * component keyword, which would belong to the first. */
+colour2:
+  colour_head colour_items    { $$ = expr_colour_items(L, $1, $2, false); }
+;
+
+colour_head:
+  expr
+| rgb_form
+| kw_colour
+;
+
+kw_colour:
+  K_COLOR colour_item         { $$ = expr_colour_items(L, value_colour(0, 0, 0, 0, 0),
+                                                      ast_list_one($2), true); }
+| K_COLOR expr                { $$ = expr_to_colour(L, $2, @2); }
+| K_COLOR rgb_form            { $$ = $2; }
+;
+
+rgb_form:
+  K_RGB expr                  { $$ = expr_rgb(L, K_RGB, $2, @2); }
+| K_RGBF expr                 { $$ = expr_rgb(L, K_RGBF, $2, @2); }
+| K_RGBT expr                 { $$ = expr_rgb(L, K_RGBT, $2, @2); }
+| K_RGBFT expr                { $$ = expr_rgb(L, K_RGBFT, $2, @2); }
+| K_SRGB expr                 { $$ = expr_rgb(L, K_SRGB, $2, @2); }
+| K_SRGBF expr                { $$ = expr_rgb(L, K_SRGBF, $2, @2); }
+| K_SRGBT expr                { $$ = expr_rgb(L, K_SRGBT, $2, @2); }
+| K_SRGBFT expr               { $$ = expr_rgb(L, K_SRGBFT, $2, @2); }
+;
+
+colour_items:
+  %empty                      { $$ = ast_list_empty(); }
+| colour_items colour_item    { $$ = ast_list_add($1, $2); }
+;
+
+colour_item:
+  K_RED expr                  { $$ = ast_new(L, K_RED, @1, 1, V1($2), L1(@2)); }
+| K_GREEN expr                { $$ = ast_new(L, K_GREEN, @1, 1, V1($2), L1(@2)); }
+| K_BLUE expr                 { $$ = ast_new(L, K_BLUE, @1, 1, V1($2), L1(@2)); }
+| K_FILTER expr               { $$ = ast_new(L, K_FILTER, @1, 1, V1($2), L1(@2)); }
+| K_TRANSMIT expr             { $$ = ast_new(L, K_TRANSMIT, @1, 1, V1($2), L1(@2)); }
+;
+
+/* ---- Expressions ----------------------------------------------------- */
+
+/* Arithmetic: unary + - ! bind tightest, then * /, then + -.  Relational,
+ * logical and conditional operators exist only inside parentheses (full),
+ * which is how POV-Ray tells `<` as "less than" from `<` opening a
+ * vector. */
+expr:
+  sum %prec OPT_COMMA
+;
+
+sum:
+  term
+| sum '+' term                { $$ = expr_binary(L, '+', $1, $3, @2); }
+| sum '-' term                { $$ = expr_binary(L, '-', $1, $3, @2); }
+;
+
+term:
+  unary
+| term '*' unary              { $$ = expr_binary(L, '*', $1, $3, @2); }
+| term '/' unary              { $$ = expr_binary(L, '/', $1, $3, @2); }
+;
+
+unary:
+  postfix
+| '-' unary                   { $$ = expr_unary(L, '-', $2, @1); }
+| '+' unary                   { $$ = expr_unary(L, '+', $2, @1); }
+| '!' unary                   { $$ = expr_unary(L, '!', $2, @1); }
+;
+
+postfix:
+  primary
+| postfix '.' member          { $$ = expr_member(L, $1, $3, @3); }
+;
+
+member:
+  K_X { $$ = K_X; } | K_Y { $$ = K_Y; } | K_Z { $$ = K_Z; } | K_T { $$ = K_T; }
+| K_U { $$ = K_U; } | K_V { $$ = K_V; } | K_RED { $$ = K_RED; }
+| K_GREEN { $$ = K_GREEN; } | K_BLUE { $$ = K_BLUE; }
+| K_FILTER { $$ = K_FILTER; } | K_TRANSMIT { $$ = K_TRANSMIT; }
+| K_GRAY { $$ = K_GRAY; }
+;
+
+primary:
+  NUMBER                      { $$ = value_float($1); }
+| NUM_ID
+| vector
+| '(' full ')'                { $$ = $2; }
+| const_kw                    { $$ = expr_constant(L, $1, @1); }
+| num_fn '(' args ')'         { $$ = expr_call(L, $1, @1, $3); }
+;
+
+vector:
+  '<' expr ',' expr '>'       { $$ = expr_pack(L, @1, 2, V2($2, $4)); }
+| '<' expr ',' expr ',' expr '>'
+    { $$ = expr_pack(L, @1, 3, (value[]){$2, $4, $6}); }
+| '<' expr ',' expr ',' expr ',' expr '>'
+    { $$ = expr_pack(L, @1, 4, (value[]){$2, $4, $6, $8}); }
+| '<' expr ',' expr ',' expr ',' expr ',' expr '>'
+    { $$ = expr_pack(L, @1, 5, (value[]){$2, $4, $6, $8, $10}); }
+;
+
+full:
+  logic
+| logic '?' full ':' full     { $$ = expr_select(L, $1, $3, $5, @1); }
+;
+
+logic:
+  rel
+| logic '&' rel               { $$ = expr_binary(L, '&', $1, $3, @2); }
+| logic '|' rel               { $$ = expr_binary(L, '|', $1, $3, @2); }
+;
+
+rel:
+  expr
+| rel rel_op expr             { $$ = expr_binary(L, $2, $1, $3, @2); }
+| string rel_op string        { $$ = expr_binary(L, $2, $1, $3, @2); }
+;
+
+rel_op:
+  '<' { $$ = '<'; } | LE { $$ = LE; } | '=' { $$ = '='; } | NE { $$ = NE; }
+| GE { $$ = GE; } | '>' { $$ = '>'; }
+;
+
+const_kw:
+  K_PI { $$ = K_PI; } | K_TRUE { $$ = K_TRUE; } | K_FALSE { $$ = K_FALSE; }
+| K_YES { $$ = K_YES; } | K_NO { $$ = K_NO; } | K_ON { $$ = K_ON; }
+| K_OFF { $$ = K_OFF; } | K_X { $$ = K_X; } | K_Y { $$ = K_Y; }
+| K_Z { $$ = K_Z; } | K_T { $$ = K_T; } | K_U { $$ = K_U; } | K_V { $$ = K_V; }
+| K_VERSION { $$ = K_VERSION; } | K_CLOCK { $$ = K_CLOCK; }
+| K_CLOCK_DELTA { $$ = K_CLOCK_DELTA; } | K_CLOCK_ON { $$ = K_CLOCK_ON; }
+| K_INITIAL_CLOCK { $$ = K_INITIAL_CLOCK; } | K_FINAL_CLOCK { $$ = K_FINAL_CLOCK; }
+| K_INITIAL_FRAME { $$ = K_INITIAL_FRAME; } | K_FINAL_FRAME { $$ = K_FINAL_FRAME; }
+| K_FRAME_NUMBER { $$ = K_FRAME_NUMBER; } | K_IMAGE_WIDTH { $$ = K_IMAGE_WIDTH; }
+| K_IMAGE_HEIGHT { $$ = K_IMAGE_HEIGHT; } | K_NOW { $$ = K_NOW; }
+;
+
+/* Built-in functions that return a number; expr.c holds their table. */
+num_fn:
+  K_ABS { $$ = K_ABS; } | K_ACOS { $$ = K_ACOS; } | K_ACOSH { $$ = K_ACOSH; }
+| K_ASC { $$ = K_ASC; } | K_ASIN { $$ = K_ASIN; } | K_ASINH { $$ = K_ASINH; }
+| K_ATAN { $$ = K_ATAN; } | K_ATAN2 { $$ = K_ATAN2; } | K_ATANH { $$ = K_ATANH; }
+| K_CEIL { $$ = K_CEIL; } | K_COS { $$ = K_COS; } | K_COSH { $$ = K_COSH; }
+| K_DEGREES { $$ = K_DEGREES; } | K_DIV { $$ = K_DIV; } | K_EXP { $$ = K_EXP; }
+| K_FLOOR { $$ = K_FLOOR; } | K_INT { $$ = K_INT; } | K_LN { $$ = K_LN; }
+| K_LOG { $$ = K_LOG; } | K_MAX { $$ = K_MAX; } | K_MIN { $$ = K_MIN; }
+| K_MOD { $$ = K_MOD; } | K_POW { $$ = K_POW; } | K_RADIANS { $$ = K_RADIANS; }
+| K_SELECT { $$ = K_SELECT; } | K_SIN { $$ = K_SIN; } | K_SINH { $$ = K_SINH; }
+| K_SQRT { $$ = K_SQRT; } | K_STRCMP { $$ = K_STRCMP; } | K_STRLEN { $$ = K_STRLEN; }
+| K_TAN { $$ = K_TAN; } | K_TANH { $$ = K_TANH; } | K_VAL { $$ = K_VAL; }
+| K_VDOT { $$ = K_VDOT; } | K_VLENGTH { $$ = K_VLENGTH; }
+| K_VAXIS_ROTATE { $$ = K_VAXIS_ROTATE; } | K_VCROSS { $$ = K_VCROSS; }
+| K_VNORMALIZE { $$ = K_VNORMALIZE; } | K_VROTATE { $$ = K_VROTATE; }
+| K_BITWISE_AND { $$ = K_BITWISE_AND; } | K_BITWISE_OR { $$ = K_BITWISE_OR; }
+| K_BITWISE_XOR { $$ = K_BITWISE_XOR; } | K_FILE_EXISTS { $$ = K_FILE_EXISTS; }
+| K_SEED { $$ = K_SEED; } | K_RAND { $$ = K_RAND; }
+;
+
+args:
+  %empty                      { $$ = ast_list_empty(); }
+| arg_list
+;
+
+arg_list:
+  arg                         { $$ = ast_list_one($1); }
+| arg_list ',' arg            { $$ = ast_list_add($1, $3); }
+;
+
+arg:
+  full                        { $$ = ast_new(L, AST_VALUE, @1, 1, V1($1), L1(@1)); }
+| string                      { $$ = ast_new(L, AST_VALUE, @1, 1, V1($1), L1(@1)); }
+;
+
+string:
+  STRING
+| STRING_ID
+| str_fn '(' args ')'         { $$ = expr_call(L, $1, @1, $3); }
+;
+
+str_fn:
+  K_CONCAT { $$ = K_CONCAT; } | K_STR { $$ = K_STR; } | K_CHR { $$ = K_CHR; }
+| K_SUBSTR { $$ = K_SUBSTR; } | K_STRUPR { $$ = K_STRUPR; }
+| K_STRLWR { $$ = K_STRLWR; } | K_VSTR { $$ = K_VSTR; }
+| K_DATETIME { $$ = K_DATETIME; }
+;
+
+%%
+
+static int yylex(YYSTYPE *lval, srcloc *loc, struct lang *L) {
+  if (L->start_token) {
+    int t = L->start_token;
+    L->start_token = 0;
+    *loc = source_here(L);
+    return t;
+  }
+  return source_next(L, lval, loc);
+}
+
+/* ---- Messages -------------------------------------------------------- */
+
+/* Only for bison's own failures: its stack grows past YYMAXDEPTH when
+ * blocks are nested absurdly deep. */
+static void yyerror(const srcloc *loc, struct lang *L, const char *msg) {
+  if (L->aborted) return;
+  L->aborted = true;
+  diag_error(*loc, "%s: the scene nests blocks too deeply", msg);
+}
+
+/* How many expected tokens a syntax error lists before giving up on the
+ * list: past a handful the list says nothing useful. */
+#define MAX_EXPECTED 6
+
+static bool is_word_token(int t) {
+  return (t >= FIRST_KEYWORD_TOKEN && t <= LAST_KEYWORD_TOKEN) ||
+         (t >= FIRST_DIRECTIVE_TOKEN && t <= LAST_DIRECTIVE_TOKEN);
+}
+
+/* A token's name for messages: keywords in quotes ('sphere'), the rest as
+ * bison names them ("number", '{').  Symbols are numbered in declaration
+ * order, so the keyword symbols form ranges too. */
+static const char *symbol_text(yysymbol_kind_t sym) {
+  static _Thread_local char buf[80];
+  const char *name = yysymbol_name(sym);
+  bool word = (sym >= YYTRANSLATE(FIRST_KEYWORD_TOKEN) &&
+               sym <= YYTRANSLATE(LAST_KEYWORD_TOKEN)) ||
+              (sym >= YYTRANSLATE(FIRST_DIRECTIVE_TOKEN) &&
+               sym <= YYTRANSLATE(LAST_DIRECTIVE_TOKEN));
+  if (!word) return name;
+  snprintf(buf, sizeof buf, "'%s'", name);
+  return buf;
+}
+
+static int yyreport_syntax_error(const yypcontext_t *ctx, struct lang *L) {
+  if (L->aborted) return 0;
+  L->aborted = true;
+  yysymbol_kind_t bad = yypcontext_token(ctx);
+  const srcloc *at = yypcontext_location(ctx);
+  yysymbol_kind_t expected[MAX_EXPECTED + 1];
+  int n = yypcontext_expected_tokens(ctx, expected, MAX_EXPECTED + 1);
+  char msg[640];
+  int len = 0;
+  if (bad == YYSYMBOL_IDENT) {
+    eval_undeclared(L, *at);
+    return 0;
+  }
+  len += snprintf(msg + len, sizeof msg - (size_t)len, "unexpected %s",
+                  bad == YYSYMBOL_YYEMPTY ? "token" : symbol_text(bad));
+  if (n > 0 && n <= MAX_EXPECTED) {
+    len += snprintf(msg + len, sizeof msg - (size_t)len, "; expected ");
+    for (int i = 0; i < n && len < (int)sizeof msg - 64; i++) {
+      const char *sep = i == 0 ? "" : i == n - 1 ? " or " : ", ";
+      len += snprintf(msg + len, sizeof msg - (size_t)len, "%s%s", sep,
+                      symbol_text(expected[i]));
+    }
+  }
+  diag_error(*at, "%s", msg);
+  return 0;
+}
+
+/* ---- Keyword tables, built from the token aliases above -------------- */
+
+typedef struct kw_entry {
+  const char *name; /* without quotes */
+  uint32_t len;
+  int token;
+} kw_entry;
+
+static struct {
+  kw_entry *slots; /* open addressing, power-of-two size */
+  size_t n_slots;
+  bool built;
+} kw;
+
+static uint32_t kw_hash(const char *s, size_t n) {
+  uint32_t h = 2166136261u;
+  for (size_t i = 0; i < n; i++) h = (h ^ (unsigned char)s[i]) * 16777619u;
+  return h;
+}
+
+static void kw_insert(const char *name, size_t len, int token) {
+  size_t j = kw_hash(name, len) & (kw.n_slots - 1);
+  while (kw.slots[j].name) j = (j + 1) & (kw.n_slots - 1);
+  kw.slots[j].name = name;
+  kw.slots[j].len = (uint32_t)len;
+  kw.slots[j].token = token;
+}
+
+/* The names of the keyword and directive tokens are their spellings.  Runs once, before the first file is lexed;
+ * the table is read-only afterwards. */
+static void kw_build(void) {
+  kw.n_slots = 2048;
+  kw.slots = calloc(kw.n_slots, sizeof *kw.slots);
+  if (!kw.slots) abort();
+  for (int t = 256; t <= YYMAXUTOK; t++) {
+    if (!is_word_token(t)) continue;
+    const char *name = yysymbol_name(YYTRANSLATE(t));
+    kw_insert(name, strlen(name), t);
+  }
+  kw.built = true;
+}
+
+static int kw_find(const char *s, size_t n) {
+  if (!kw.built) kw_build();
+  size_t j = kw_hash(s, n) & (kw.n_slots - 1);
+  for (; kw.slots[j].name; j = (j + 1) & (kw.n_slots - 1))
+    if (kw.slots[j].len == n && memcmp(kw.slots[j].name, s, n) == 0)
+      return kw.slots[j].token;
+  return 0;
+}
+
+/* Longest keyword, for the "colour" spelling buffer. */
+#define KW_MAX_LEN 64
+
+int lex_keyword(const char *s, size_t n) {
+  if (n >= KW_MAX_LEN || s[0] < 'a' || s[0] > 'z') return 0;
+  const char *colour = memmem(s, n, "colour", 6);
+  if (!colour) return kw_find(s, n);
+  /* British spelling: colour, colour_map, fade_colour... */
+  char buf[KW_MAX_LEN];
+  size_t pre = (size_t)(colour - s);
+  memcpy(buf, s, pre);
+  memcpy(buf + pre, "color", 5);
+  memcpy(buf + pre + 5, colour + 6, n - pre - 6);
+  return kw_find(buf, n - 1);
+}
+
+int lex_directive(const char *s, size_t n) {
+  char buf[KW_MAX_LEN];
+  if (n + 1 >= KW_MAX_LEN) return 0;
+  buf[0] = '#';
+  memcpy(buf + 1, s, n);
+  return kw_find(buf, n + 1);
+}
+
+const char *lex_token_name(int kind) {
+  return symbol_text(YYTRANSLATE(kind));
+}
+
+const char *lex_keyword_name(int kind) {
+  return yysymbol_name(YYTRANSLATE(kind));
+}
+
+void parser_init(void) {
+  if (!kw.built) kw_build();
+}
+
+int parser_run(struct lang *L) {
+  return yyparse(L);
+}

@@ -1,0 +1,45 @@
+/* The command line: POV-Ray's switches (+W640 +H480 +Oout.png +Lpath ...),
+ * INI files and INI options (Width=640), and GNU long options for the same
+ * things.  A command line written for povray works for scry. */
+#ifndef SCRY_CLI_OPTIONS_H
+#define SCRY_CLI_OPTIONS_H
+
+#include <stdbool.h>
+#include <stdio.h>
+
+#define OPTIONS_DEFAULT_WIDTH 800
+#define OPTIONS_DEFAULT_HEIGHT 600
+
+typedef struct options {
+  char *input;
+  char *output;
+  int width, height;
+  int threads;
+  bool antialias;
+  double aa_threshold;
+  int aa_method, aa_depth;
+  bool jitter;
+  double jitter_amount;
+  char **lib_paths;
+  int n_lib_paths;
+  char **declare_names;
+  double *declare_values;
+  int n_declares;
+  long loop_limit;
+  bool quiet, stats, parse_only, dump_ast;
+  bool help, version;
+  bool file_output; /* +F / -F */
+} options;
+
+/* Outcome of reading the command line. */
+typedef enum options_status {
+  OPTIONS_OK,
+  OPTIONS_USAGE_ERROR, /* reported; exit status 2 */
+} options_status;
+
+void options_init(options *o);
+void options_free(options *o);
+options_status options_parse(options *o, int argc, char **argv);
+void options_usage(FILE *out);
+
+#endif

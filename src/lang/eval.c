@@ -1,0 +1,661 @@
+/* Evaluation of statements into the scene.  Each function handles one
+ * kind of block; its items are the node's children in source order. */
+#include "lang/eval.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "lang/expr.h"
+#include "lang/lang.h"
+#include "lang/lex.h"
+#include "lang/srcfile.h"
+#include "lang/symtab.h"
+#include "parser.h"
+#include "shapes/shape.h"
+
+static const double DEG = 3.14159265358979323846 / 180.0;
+
+/* A vector this short has no direction (a plane normal, a zero scale). */
+#define ZERO_LENGTH 1e-20
+
+static void misplaced(ast *item, const char *block) {
+  diag_error(item->loc, "%s cannot be used in %s", lex_token_name(item->kind),
+             block);
+}
+
+/* ---- Transformations ------------------------------------------------- */
+
+/* scale with a zero component would make the transform singular; POV-Ray
+ * replaces each zero by 1 and warns. */
+static vec3 safe_scale(vec3 s, srcloc at) {
+  double c[3] = {s.x, s.y, s.z};
+  bool fixed = false;
+  for (int i = 0; i < 3; i++)
+    if (c[i] == 0) c[i] = 1, fixed = true;
+  if (fixed) diag_warning(at, "scale by 0 ignored in that direction (treated as 1)");
+  return v3(c[0], c[1], c[2]);
+}
+
+/* One transformation item; false if the node is not one. */
+static bool eval_xform_item(lang *L, ast *it, xform *t) {
+  switch (it->kind) {
+  case K_TRANSLATE:
+    xform_translate(t, expr_get_vec3(L, &it->v[0], it->vloc[0], "translate"));
+    return true;
+  case K_ROTATE:
+    xform_rotate(t, expr_get_vec3(L, &it->v[0], it->vloc[0], "rotate"));
+    return true;
+  case K_SCALE:
+    xform_scale(t, safe_scale(expr_get_vec3(L, &it->v[0], it->vloc[0], "scale"),
+                              it->vloc[0]));
+    return true;
+  case K_MATRIX: {
+    double m[12];
+    for (int i = 0; i < 12; i++)
+      m[i] = expr_get_float(L, &it->v[i], it->vloc[i], "a matrix entry");
+    if (!xform_from_matrix(t, m)) {
+      diag_error(it->loc, "this matrix is singular: it has no inverse");
+      xform_identity(t);
+    }
+    return true;
+  }
+  case AST_IDENT:
+    if (it->v[0].kind != VAL_TRANSFORM) return false;
+    *t = *it->v[0].u.xf;
+    return true;
+  case K_TRANSFORM: {
+    xform_identity(t);
+    for (ast *k = it->kids; k; k = k->next) {
+      xform step;
+      if (k->kind == K_INVERSE) {
+        xform_invert(t);
+      } else if (eval_xform_item(L, k, &step)) {
+        xform_then(t, &step);
+      }
+    }
+    return true;
+  }
+  }
+  return false;
+}
+
+value eval_transform_value(lang *L, ast *node) {
+  xform t;
+  eval_xform_item(L, node, &t);
+  value v = {.kind = VAL_TRANSFORM};
+  v.u.xf = arena_dup(L->mem, &t, sizeof t);
+  return v;
+}
+
+/* ---- Pigment, finish, texture, interior ------------------------------ */
+
+/* pigment { [PIGMENT_ID | COLOR] [TRANSFORMATIONS] }, starting from base
+ * (POV-Ray modifies the pigment already there). */
+static const pigment *eval_pigment(lang *L, ast *node, const pigment *base) {
+  pigment *p = arena_dup(L->mem, base ? base : L->default_pigment, sizeof *p);
+  for (ast *it = node->kids; it; it = it->next) {
+    xform t;
+    if (it->kind == AST_IDENT) {
+      *p = *it->v[0].u.pig;
+    } else if (it->kind == AST_COLOUR) {
+      p->kind = PIGMENT_SOLID;
+      p->colour = expr_get_colour(L, &it->v[0], it->vloc[0], "a pigment");
+    } else if (!eval_xform_item(L, it, &t)) {
+      misplaced(it, "a pigment");
+    }
+  }
+  return p;
+}
+
+value eval_pigment_value(lang *L, ast *node) {
+  value v = {.kind = VAL_PIGMENT};
+  v.u.pig = eval_pigment(L, node, NULL);
+  return v;
+}
+
+static rgb colour_rgb(lang *L, ast *it, const char *what) {
+  return rgbft_rgb(expr_get_colour(L, &it->v[0], it->vloc[0], what));
+}
+
+static double item_float(lang *L, ast *it) {
+  return expr_get_float(L, &it->v[0], it->vloc[0], lex_token_name(it->kind));
+}
+
+/* reflection { COLOR_MIN [, COLOR_MAX] [fresnel B] [falloff F]
+ * [exponent E] [metallic M] } */
+static void eval_reflection_block(lang *L, ast *node, finish *f) {
+  rgb first = colour_rgb(L, node, "reflection");
+  f->refl_min = f->refl_max = first;
+  if (node->n == 2) {
+    ast second = *node;
+    second.v = node->v + 1;
+    second.vloc = node->vloc + 1;
+    f->refl_max = colour_rgb(L, &second, "reflection");
+  }
+  for (ast *it = node->kids; it; it = it->next) {
+    switch (it->kind) {
+    case K_FRESNEL: f->refl_fresnel = expr_truth(item_float(L, it)); break;
+    case K_FALLOFF: f->refl_falloff = item_float(L, it); break;
+    case K_EXPONENT: f->refl_exponent = item_float(L, it); break;
+    case K_METALLIC: f->refl_metallic = item_float(L, it); break;
+    }
+  }
+  /* fresnel with a single colour: that colour is the maximum, at grazing
+   * angles, and the minimum is 0 */
+  if (f->refl_fresnel && node->n == 1) f->refl_min = rgb_grey(0);
+}
+
+static void eval_finish_item(lang *L, ast *it, finish *f) {
+  switch (it->kind) {
+  case AST_IDENT: *f = *it->v[0].u.fin; break;
+  case K_AMBIENT: f->ambient = colour_rgb(L, it, "ambient"); break;
+  case K_EMISSION: f->emission = colour_rgb(L, it, "emission"); break;
+  case K_DIFFUSE: f->diffuse = item_float(L, it); break;
+  case K_BRILLIANCE: f->brilliance = item_float(L, it); break;
+  case K_PHONG: f->phong = item_float(L, it); break;
+  case K_PHONG_SIZE: f->phong_size = item_float(L, it); break;
+  case K_SPECULAR: f->specular = item_float(L, it); break;
+  case K_ROUGHNESS: {
+    double r = item_float(L, it);
+    if (r <= 0) {
+      diag_error(it->vloc[0], "roughness must be greater than 0");
+      r = finish_default.roughness;
+    }
+    f->roughness = r;
+    break;
+  }
+  case K_METALLIC: f->metallic = item_float(L, it); break;
+  case K_REFLECTION:
+    if (it->kids || it->n == 2) {
+      eval_reflection_block(L, it, f);
+    } else {
+      f->refl_min = f->refl_max = colour_rgb(L, it, "reflection");
+      f->refl_fresnel = false;
+    }
+    break;
+  case K_REFLECTION_EXPONENT: f->refl_exponent = item_float(L, it); break;
+  case K_CONSERVE_ENERGY: f->conserve_energy = expr_truth(item_float(L, it)); break;
+  default: misplaced(it, "a finish"); break;
+  }
+}
+
+static const finish *eval_finish(lang *L, ast *node, const finish *base) {
+  finish *f = arena_dup(L->mem, base ? base : L->default_finish, sizeof *f);
+  for (ast *it = node->kids; it; it = it->next) eval_finish_item(L, it, f);
+  return f;
+}
+
+value eval_finish_value(lang *L, ast *node) {
+  value v = {.kind = VAL_FINISH};
+  v.u.fin = eval_finish(L, node, NULL);
+  return v;
+}
+
+static texture *texture_new(lang *L) {
+  texture *t = ARENA_NEW(L->mem, texture);
+  t->pigment = L->default_pigment;
+  t->finish = L->default_finish;
+  return t;
+}
+
+static texture *texture_copy_layers(lang *L, const texture *src) {
+  if (!src) return NULL;
+  texture *t = arena_dup(L->mem, src, sizeof *t);
+  t->next = texture_copy_layers(L, src->next);
+  return t;
+}
+
+static void texture_move(lang *L, texture *t, const xform *x) {
+  for (; t; t = t->next) {
+    xform *p = ARENA_NEW(L->mem, xform);
+    if (t->pattern)
+      *p = *t->pattern;
+    else
+      xform_identity(p);
+    xform_then(p, x);
+    t->pattern = p;
+  }
+}
+
+/* texture { [TEXTURE_ID] [pigment] [finish] [TRANSFORMATIONS] } */
+static texture *eval_texture(lang *L, ast *node) {
+  texture *t = texture_new(L);
+  for (ast *it = node->kids; it; it = it->next) {
+    xform x;
+    switch (it->kind) {
+    case AST_IDENT: t = texture_copy_layers(L, it->v[0].u.tex); break;
+    case K_PIGMENT: t->pigment = eval_pigment(L, it, t->pigment); break;
+    case K_FINISH: t->finish = eval_finish(L, it, t->finish); break;
+    default:
+      if (eval_xform_item(L, it, &x))
+        texture_move(L, t, &x);
+      else
+        misplaced(it, "a texture");
+      break;
+    }
+  }
+  return t;
+}
+
+value eval_texture_value(lang *L, ast *node) {
+  value v = {.kind = VAL_TEXTURE};
+  v.u.tex = eval_texture(L, node);
+  return v;
+}
+
+static const interior *eval_interior(lang *L, ast *node, const interior *base) {
+  interior *in = arena_dup(L->mem, base ? base : &interior_default, sizeof *in);
+  for (ast *it = node->kids; it; it = it->next) {
+    switch (it->kind) {
+    case AST_IDENT: *in = *it->v[0].u.inter; break;
+    case K_IOR: in->ior = item_float(L, it); break;
+    case K_FADE_DISTANCE: in->fade_distance = item_float(L, it); break;
+    case K_FADE_POWER: in->fade_power = item_float(L, it); break;
+    case K_FADE_COLOR: in->fade_colour = colour_rgb(L, it, "fade_color"); break;
+    default: misplaced(it, "an interior"); break;
+    }
+  }
+  return in;
+}
+
+value eval_interior_value(lang *L, ast *node) {
+  value v = {.kind = VAL_INTERIOR};
+  v.u.inter = eval_interior(L, node, NULL);
+  return v;
+}
+
+/* ---- Objects --------------------------------------------------------- */
+
+static bool is_object_node(const ast *n) {
+  switch (n->kind) {
+  case K_SPHERE: case K_PLANE: case K_BOX: case K_UNION: case K_OBJECT:
+  case K_LIGHT_SOURCE:
+    return true;
+  }
+  return false;
+}
+
+/* The object's own top texture layer, copied so that it can be changed. */
+static texture *own_texture(lang *L, object *o) {
+  if (!o->tex) {
+    o->tex = texture_new(L);
+  } else {
+    texture *t = arena_dup(L->mem, o->tex, sizeof *t);
+    o->tex = t;
+  }
+  return o->tex;
+}
+
+/* texture {...} on an object: a second texture is layered on top. */
+static void add_texture(object *o, texture *t) {
+  if (!o->tex) {
+    o->tex = t;
+    return;
+  }
+  texture *last = t;
+  while (last->next) last = last->next;
+  last->next = o->tex;
+  o->tex = t;
+}
+
+static void eval_object_mod(lang *L, object *o, ast *it) {
+  xform t;
+  switch (it->kind) {
+  case K_TEXTURE: add_texture(o, eval_texture(L, it)); return;
+  case K_PIGMENT: {
+    texture *tx = own_texture(L, o);
+    tx->pigment = eval_pigment(L, it, tx->pigment);
+    return;
+  }
+  case K_FINISH: {
+    texture *tx = own_texture(L, o);
+    tx->finish = eval_finish(L, it, tx->finish);
+    return;
+  }
+  case K_INTERIOR: o->interior = (interior *)eval_interior(L, it, o->interior); return;
+  case K_NO_SHADOW: o->flags |= OBJ_NO_SHADOW; return;
+  case K_HOLLOW:
+    o->flags |= OBJ_HOLLOW_SET;
+    if (expr_truth(item_float(L, it)))
+      o->flags |= OBJ_HOLLOW;
+    else
+      o->flags &= ~(uint32_t)OBJ_HOLLOW;
+    return;
+  }
+  if (eval_xform_item(L, it, &t)) {
+    object_transform(L->mem, o, &t);
+    return;
+  }
+  misplaced(it, "an object");
+}
+
+static void eval_light_item(lang *L, object *o, ast *it) {
+  light *l = o->light;
+  switch (it->kind) {
+  case K_SHADOWLESS: l->shadowless = true; return;
+  case K_FADE_DISTANCE: l->fade_distance = item_float(L, it); return;
+  case K_FADE_POWER: l->fade_power = item_float(L, it); return;
+  case K_COLOR: l->colour = colour_rgb(L, it, "a light's color"); return;
+  }
+  eval_object_mod(L, o, it);
+}
+
+static object *eval_light(lang *L, ast *node) {
+  object *o = ARENA_NEW(L->mem, object);
+  light *l = ARENA_NEW(L->mem, light);
+  l->kind = LIGHT_POINT;
+  l->pos = expr_get_vec3(L, &node->v[0], node->vloc[0], "the light's position");
+  l->colour = rgbft_rgb(
+      expr_get_colour(L, &node->v[1], node->vloc[1], "the light's color"));
+  l->loc = node->loc;
+  o->light = l;
+  o->loc = node->loc;
+  for (ast *it = node->kids; it; it = it->next) eval_light_item(L, o, it);
+  return o;
+}
+
+static object *eval_object(lang *L, ast *node);
+
+static object *eval_shape(lang *L, ast *node) {
+  switch (node->kind) {
+  case K_SPHERE: {
+    vec3 c = expr_get_vec3(L, &node->v[0], node->vloc[0], "the centre of a sphere");
+    double r = expr_get_float(L, &node->v[1], node->vloc[1], "the radius of a sphere");
+    return sphere_new(L->mem, c, r);
+  }
+  case K_PLANE: {
+    vec3 n = expr_get_vec3(L, &node->v[0], node->vloc[0], "the normal of a plane");
+    double d = expr_get_float(L, &node->v[1], node->vloc[1], "the distance of a plane");
+    if (v3_len(n) < ZERO_LENGTH) {
+      diag_error(node->vloc[0], "the normal of a plane cannot be the zero vector");
+      n = v3(0, 1, 0);
+    }
+    return plane_new(L->mem, n, d);
+  }
+  case K_BOX: {
+    vec3 a = expr_get_vec3(L, &node->v[0], node->vloc[0], "a corner of a box");
+    vec3 b = expr_get_vec3(L, &node->v[1], node->vloc[1], "a corner of a box");
+    return box_new(L->mem, a, b);
+  }
+  }
+  return NULL;
+}
+
+/* union { OBJECTS... MODIFIERS... }: children come first (the grammar
+ * guarantees it). */
+static object *eval_csg(lang *L, ast *node, ast **mods) {
+  object *o = csg_new(L->mem, &union_ops);
+  ast *it = node->kids;
+  for (; it && is_object_node(it); it = it->next) {
+    object *k = eval_object(L, it);
+    if (k) csg_add(L->mem, o, k);
+  }
+  *mods = it;
+  return o;
+}
+
+static object *eval_object(lang *L, ast *node) {
+  object *o = NULL;
+  ast *mods = node->kids;
+  switch (node->kind) {
+  case K_LIGHT_SOURCE: return eval_light(L, node);
+  case K_UNION: o = eval_csg(L, node, &mods); break;
+  case K_OBJECT:
+    if (node->n == 1) {
+      o = object_copy(L->mem, node->v[0].u.obj);
+    } else {
+      o = eval_object(L, node->kids);
+      mods = node->kids->next;
+    }
+    break;
+  default: o = eval_shape(L, node); break;
+  }
+  if (!o) return NULL;
+  if (node->kind != K_OBJECT) o->loc = node->loc;
+  for (ast *it = mods; it; it = it->next) {
+    if (o->light)
+      eval_light_item(L, o, it);
+    else
+      eval_object_mod(L, o, it);
+  }
+  return o;
+}
+
+value eval_object_value(lang *L, ast *node) {
+  value v = {.kind = VAL_OBJECT};
+  v.u.obj = eval_object(L, node);
+  if (!v.u.obj) v.kind = VAL_NONE;
+  return v;
+}
+
+/* ---- Camera ---------------------------------------------------------- */
+
+/* POV-Ray applies the camera's items in a fixed order whatever order they
+ * are written in (POVRAY-PARITY.md, camera): right, direction, angle, up,
+ * sky, location, look_at, then the transformations in their order. */
+typedef struct camera_items {
+  bool kind_set, right, direction, angle, up, sky, location, look_at;
+  camera_kind kind;
+  vec3 v_right, v_direction, v_up, v_sky, v_location, v_look_at;
+  double v_angle;
+} camera_items;
+
+static void look_at(camera *c, vec3 sky, vec3 at) {
+  double ld = v3_len(c->direction), lu = v3_len(c->up), lr = v3_len(c->right);
+  /* handedness of the (up, direction, right) frame, kept through look_at */
+  double h = v3_dot(v3_cross(c->up, c->direction), c->right) < 0 ? -1 : 1;
+  vec3 d = v3_norm(v3_sub(at, c->location));
+  c->direction = v3_scale(d, ld);
+  vec3 r = v3_norm(v3_cross(sky, c->direction));
+  c->right = v3_scale(r, lr * h);
+  c->up = v3_scale(v3_cross(d, v3_norm(c->right)), lu * h);
+}
+
+static void apply_camera_items(lang *L, camera *c, const camera_items *ci,
+                               ast *node, vec3 *sky) {
+  if (ci->kind_set) c->kind = ci->kind;
+  if (ci->right) c->right = ci->v_right;
+  if (ci->direction) c->direction = ci->v_direction;
+  if (ci->angle && c->kind == CAMERA_PERSPECTIVE) {
+    if (ci->v_angle <= 0 || ci->v_angle >= 180)
+      diag_error(node->loc, "a perspective camera's angle must be between 0 "
+                            "and 180 degrees");
+    else
+      c->direction = v3_scale(v3_norm(c->direction),
+                              v3_len(c->right) / (2 * tan(ci->v_angle * DEG / 2)));
+  }
+  if (ci->up) c->up = ci->v_up;
+  if (ci->sky) *sky = ci->v_sky;
+  if (ci->location) c->location = ci->v_location;
+  if (ci->look_at) look_at(c, *sky, ci->v_look_at);
+  /* orthographic without up and right, or with angle: the view of a
+   * perspective camera at the look_at plane */
+  if (c->kind == CAMERA_ORTHOGRAPHIC && (!(ci->up || ci->right) || ci->angle)) {
+    vec3 target = ci->look_at ? ci->v_look_at : v3_add(c->location, c->direction);
+    double dist = v3_len(v3_sub(target, c->location));
+    double dlen = v3_len(c->direction);
+    if (ci->angle)
+      dlen = v3_len(c->right) / (2 * tan(ci->v_angle * DEG / 2));
+    if (dlen > 0) {
+      c->right = v3_scale(c->right, dist / dlen);
+      c->up = v3_scale(c->up, dist / dlen);
+    }
+  }
+  (void)L;
+}
+
+static const camera *eval_camera(lang *L, ast *node) {
+  camera *c = ARENA_NEW(L->mem, camera);
+  camera_default(c);
+  camera_items ci;
+  memset(&ci, 0, sizeof ci);
+  vec3 sky = v3(0, 1, 0);
+  for (ast *it = node->kids; it; it = it->next) {
+    switch (it->kind) {
+    case AST_IDENT: *c = *it->v[0].u.cam; sky = c->sky; break;
+    case K_PERSPECTIVE: ci.kind_set = true, ci.kind = CAMERA_PERSPECTIVE; break;
+    case K_ORTHOGRAPHIC: ci.kind_set = true, ci.kind = CAMERA_ORTHOGRAPHIC; break;
+#define VEC_ITEM(tok, field, name)                                            \
+  case tok:                                                                   \
+    ci.field = true;                                                          \
+    ci.v_##field = expr_get_vec3(L, &it->v[0], it->vloc[0], name);            \
+    break;
+      VEC_ITEM(K_LOCATION, location, "location")
+      VEC_ITEM(K_LOOK_AT, look_at, "look_at")
+      VEC_ITEM(K_DIRECTION, direction, "direction")
+      VEC_ITEM(K_UP, up, "up")
+      VEC_ITEM(K_RIGHT, right, "right")
+      VEC_ITEM(K_SKY, sky, "sky")
+#undef VEC_ITEM
+    case K_ANGLE: ci.angle = true, ci.v_angle = item_float(L, it); break;
+    default: break;
+    }
+  }
+  apply_camera_items(L, c, &ci, node, &sky);
+  c->sky = sky;
+  for (ast *it = node->kids; it; it = it->next) {
+    xform t;
+    if (it->kind == AST_IDENT) continue;
+    if (!eval_xform_item(L, it, &t)) continue;
+    c->location = xform_point(&t, c->location);
+    c->direction = xform_dir(&t, c->direction);
+    c->up = xform_dir(&t, c->up);
+    c->right = xform_dir(&t, c->right);
+  }
+  return c;
+}
+
+value eval_camera_value(lang *L, ast *node) {
+  value v = {.kind = VAL_CAMERA};
+  v.u.cam = eval_camera(L, node);
+  return v;
+}
+
+/* ---- Global settings ------------------------------------------------- */
+
+static void eval_global_settings(lang *L, ast *node) {
+  scene *s = L->scene;
+  for (ast *it = node->kids; it; it = it->next) {
+    switch (it->kind) {
+    case K_ASSUMED_GAMMA: {
+      double g = item_float(L, it);
+      if (g <= 0)
+        diag_error(it->vloc[0], "assumed_gamma must be greater than 0");
+      else
+        s->assumed_gamma = g;
+      break;
+    }
+    case K_SRGB:
+      diag_warning(it->loc, "assumed_gamma srgb is treated as 2.2");
+      s->assumed_gamma = 2.2;
+      break;
+    case K_MAX_TRACE_LEVEL: {
+      double m = item_float(L, it);
+      if (m < 1 || m > SCENE_MAX_TRACE_LEVEL_LIMIT) {
+        diag_error(it->vloc[0], "max_trace_level must be in 1..%d",
+                   SCENE_MAX_TRACE_LEVEL_LIMIT);
+      } else {
+        s->max_trace_level = (int)m;
+      }
+      break;
+    }
+    case K_ADC_BAILOUT: s->adc_bailout = item_float(L, it); break;
+    case K_AMBIENT_LIGHT: s->ambient_light = colour_rgb(L, it, "ambient_light"); break;
+    default: break; /* accepted, no effect on a Whitted render */
+    }
+  }
+}
+
+/* ---- Statements ------------------------------------------------------ */
+
+void eval_statement(lang *L, ast *node) {
+  if (L->opt->dump_ast) ast_dump(L->opt->dump_out ? L->opt->dump_out : stdout, node, 0);
+  switch (node->kind) {
+  case K_CAMERA: L->scene->cam = *eval_camera(L, node); break;
+  case K_GLOBAL_SETTINGS: eval_global_settings(L, node); break;
+  case K_BACKGROUND:
+    L->scene->background =
+        expr_get_colour(L, &node->v[0], node->vloc[0], "the background");
+    break;
+  default: {
+    object *o = eval_object(L, node);
+    if (o) scene_add_object(L->scene, o);
+    break;
+  }
+  }
+  arena_release(&L->ast_mem, L->ast_base);
+}
+
+void eval_finish_scene(lang *L) {
+  scene *s = L->scene;
+  s->version = L->version;
+  s->version_set = L->version_set;
+  /* POVRAY-PARITY.md, gamma table */
+  if (s->assumed_gamma > 0) {
+    s->gamma_on = true;
+  } else if (L->version_set && L->version >= 3.7) {
+    s->assumed_gamma = 1.0;
+    s->gamma_on = true;
+  } else {
+    s->gamma_on = false;
+  }
+}
+
+/* ---- Undeclared identifiers ------------------------------------------ */
+
+/* Edit distance between two names, for "did you mean". */
+static size_t edit_distance(const char *a, const char *b) {
+  size_t n = strlen(a), m = strlen(b);
+  if (n > 64 || m > 64) return 99;
+  size_t row[65];
+  for (size_t j = 0; j <= m; j++) row[j] = j;
+  for (size_t i = 1; i <= n; i++) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= m; j++) {
+      size_t up = row[j];
+      size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      size_t best = diag + cost;
+      if (row[j] + 1 < best) best = row[j] + 1;
+      if (row[j - 1] + 1 < best) best = row[j - 1] + 1;
+      row[j] = best;
+      diag = up;
+    }
+  }
+  return row[m];
+}
+
+typedef struct nearest {
+  const char *name;
+  const char *best;
+  size_t dist;
+} nearest;
+
+static void consider(void *ud, sym_id s) {
+  nearest *n = ud;
+  const char *cand = sym_name(s);
+  size_t d = edit_distance(n->name, cand);
+  if (d < n->dist) {
+    n->dist = d;
+    n->best = cand;
+  }
+}
+
+void eval_undeclared(lang *L, srcloc at) {
+  (void)L;
+  srcfile *f = srcfile_get(at.file);
+  char name[128] = "?";
+  if (f) {
+    size_t n = lex_ident_len(f->text + at.off);
+    if (n >= sizeof name) n = sizeof name - 1;
+    memcpy(name, f->text + at.off, n);
+    name[n] = '\0';
+  }
+  nearest best = {name, NULL, (strlen(name) + 2) / 3 + 1};
+  sym_each_bound(consider, &best);
+  if (best.best)
+    diag_error(at, "undeclared identifier '%s'; did you mean '%s'?", name,
+               best.best);
+  else
+    diag_error(at, "undeclared identifier '%s'", name);
+}

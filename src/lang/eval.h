@@ -1,0 +1,32 @@
+/* The evaluator: turns the AST of a completed statement into scene
+ * entities.  The parser calls it for each top-level statement (which goes
+ * into the scene) and for each block used as a value (#declare, macro
+ * arguments).  It never sees tokens. */
+#ifndef SCRY_LANG_EVAL_H
+#define SCRY_LANG_EVAL_H
+
+#include "lang/ast.h"
+#include "lang/value.h"
+
+struct lang;
+
+/* A top-level statement: an object, the camera, global settings, the
+ * background.  Releases the statement's AST afterwards. */
+void eval_statement(struct lang *L, ast *node);
+
+value eval_object_value(struct lang *L, ast *node);
+value eval_texture_value(struct lang *L, ast *node);
+value eval_pigment_value(struct lang *L, ast *node);
+value eval_finish_value(struct lang *L, ast *node);
+value eval_interior_value(struct lang *L, ast *node);
+value eval_camera_value(struct lang *L, ast *node);
+value eval_transform_value(struct lang *L, ast *node);
+
+/* Reports the undeclared identifier at `at`, suggesting the declared name
+ * nearest to it. */
+void eval_undeclared(struct lang *L, srcloc at);
+
+/* The scene-wide settings that follow from the whole parse (gamma). */
+void eval_finish_scene(struct lang *L);
+
+#endif

@@ -1,0 +1,80 @@
+/* The scene language front end: reads a scene file and fills a scene.
+ *
+ *   text -> tokens (lexer, once per file) -> token source (directives,
+ *   macros, loops, includes) -> parser (grammar/parser.y) -> AST per
+ *   statement -> evaluator -> scene
+ *
+ * struct lang is the state shared by the token source, the parser's
+ * actions and the evaluator during one parse. */
+#ifndef SCRY_LANG_LANG_H
+#define SCRY_LANG_LANG_H
+
+#include <stdbool.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "lang/ast.h"
+#include "lang/source.h"
+#include "lang/value.h"
+#include "scene/scene.h"
+#include "util/arena.h"
+
+typedef struct lang_options {
+  const char **include_paths; /* +L, in order */
+  int n_include_paths;
+  const char *install_include_dir; /* the installed include-scenes/ */
+  /* Declare=Name=Value from the command line */
+  const char **declare_names;
+  double *declare_values;
+  int n_declares;
+  long loop_limit; /* iterations of one #while or #for */
+  int image_width, image_height;
+  bool dump_ast;
+  FILE *dump_out;
+  FILE *debug_out; /* #debug; stderr unless a test redirects it */
+} lang_options;
+
+#define LANG_LOOP_LIMIT_DEFAULT 10000000L
+
+typedef struct lang {
+  scene *scene;
+  arena *mem;     /* the scene arena: values that outlive a statement */
+  arena ast_mem;  /* the statement arena */
+  arena_mark ast_base;
+  source src;
+  const lang_options *opt;
+  /* nested parses (directive conditions, #declare values, macro
+   * arguments): the pseudo-token that selects the entry point, and the
+   * result the entry rule leaves */
+  int start_token;
+  value result;
+  int result_term;
+  int nesting; /* nested parses in progress */
+  bool aborted; /* a syntax error ended the parse */
+  /* #version in effect */
+  double version;
+  bool version_set;
+  /* #default */
+  finish *default_finish;
+  const pigment *default_pigment;
+} lang;
+
+/* Limits that end with an error instead of exhausting the stack. */
+#define LANG_MAX_NESTED_PARSES 2000
+#define LANG_MAX_INCLUDE_DEPTH 200
+#define LANG_MAX_MACRO_DEPTH 10000
+
+/* Parses path into s.  Returns false if any error was reported. */
+bool lang_parse_file(scene *s, const char *path, const lang_options *opt);
+/* Parses a scene given as text (tests); name is used in messages. */
+bool lang_parse_string(scene *s, const char *name, const char *text,
+                       const lang_options *opt);
+
+/* Runs a nested parse selected by start (a START_ token) in the current
+ * token source.  Returns false after a syntax error (reported). */
+bool lang_parse_nested(lang *L, int start, value *result, int *term);
+
+/* Parser entry points used by the evaluator and the token source. */
+int lang_lex(void *lval, srcloc *loc, lang *L);
+
+#endif

@@ -1,0 +1,108 @@
+/* Decoding of number, name and string tokens from the file text. */
+#include "lang/lex.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdlib.h>
+
+/* Powers of ten exactly representable in a double (10^22 is the largest),
+ * for Clinger's fast path. */
+static const double exact_pow10[] = {
+    1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+/* Mantissas up to 2^53 are exact in a double. */
+#define EXACT_MANTISSA (1ULL << 53)
+
+/* A decimal literal with at most 19 significant digits and a small
+ * exponent is converted exactly by one multiplication or division
+ * (Clinger 1990); anything else goes to strtod, which is correctly
+ * rounded.  Both give the double nearest to the literal. */
+double lex_number(const char *p, size_t *len) {
+  const char *s = p;
+  uint64_t mant = 0;
+  int digits = 0, exp10 = 0;
+  bool exact = true;
+  for (; isdigit((unsigned char)*s); s++) {
+    if (digits < 19) {
+      mant = mant * 10 + (uint64_t)(*s - '0');
+      if (mant) digits++;
+    } else {
+      exact = false;
+    }
+  }
+  if (*s == '.') {
+    for (s++; isdigit((unsigned char)*s); s++) {
+      if (digits < 19) {
+        mant = mant * 10 + (uint64_t)(*s - '0');
+        if (mant) digits++;
+        exp10--;
+      } else {
+        exact = false;
+      }
+    }
+  }
+  if (*s == 'e' || *s == 'E') {
+    const char *e = s + 1;
+    int sign = 1, ev = 0;
+    if (*e == '+' || *e == '-') sign = *e++ == '-' ? -1 : 1;
+    if (isdigit((unsigned char)*e)) {
+      for (; isdigit((unsigned char)*e); e++)
+        if (ev < 10000) ev = ev * 10 + (*e - '0');
+      exp10 += sign * ev;
+      s = e;
+    }
+  }
+  if (len) *len = (size_t)(s - p);
+  if (exact && mant < EXACT_MANTISSA && exp10 >= -22 && exp10 <= 22) {
+    double m = (double)mant;
+    return exp10 >= 0 ? m * exact_pow10[exp10] : m / exact_pow10[-exp10];
+  }
+  return strtod(p, NULL);
+}
+
+size_t lex_ident_len(const char *p) {
+  size_t n = 0;
+  while (isalnum((unsigned char)p[n]) || p[n] == '_') n++;
+  return n;
+}
+
+/* POV-Ray's escapes: \n \t \r \f \b \a \v \\ \" \'.  A backslash before any
+ * other character is an error in POV-Ray 3.7 as well. */
+static int escape(char c) {
+  switch (c) {
+  case 'n': return '\n';
+  case 't': return '\t';
+  case 'r': return '\r';
+  case 'f': return '\f';
+  case 'b': return '\b';
+  case 'a': return '\a';
+  case 'v': return '\v';
+  case '\\': return '\\';
+  case '"': return '"';
+  case '\'': return '\'';
+  default: return -1;
+  }
+}
+
+long lex_string(const char *p, char *out, size_t *literal_len, size_t *bad) {
+  const char *s = p + 1;
+  long n = 0;
+  long result = 0;
+  while (*s && *s != '"') {
+    if (*s == '\\') {
+      int c = escape(s[1]);
+      if (c < 0 && result == 0) {
+        *bad = (size_t)(s - p);
+        result = -1;
+      }
+      out[n++] = (char)(c < 0 ? s[1] : c);
+      s += 2;
+    } else {
+      out[n++] = *s++;
+    }
+  }
+  out[n] = '\0';
+  *literal_len = (size_t)(s - p) + (*s == '"');
+  return result < 0 ? -1 : n;
+}

@@ -1,0 +1,728 @@
+/* The token source: directives, macros, loops and includes on the cached
+ * token stream (see source.h). */
+#include "lang/source.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "lang/expr.h"
+#include "lang/lang.h"
+#include "lang/lex.h"
+#include "parser.h"
+
+/* ---- Frames ---------------------------------------------------------- */
+
+static frame *top(lang *L) {
+  return &L->src.frames[L->src.n_frames - 1];
+}
+
+static srcloc loc_of(const frame *f, uint32_t i) {
+  srcloc at = {f->file->id, f->file->pos[i]};
+  return at;
+}
+
+static const char *cond_name(cond_kind k) {
+  switch (k) {
+  case COND_IF: return "#if";
+  case COND_WHILE: return "#while";
+  case COND_FOR: return "#for";
+  }
+  return "#if";
+}
+
+/* Prints the chain of macro calls and includes after a message. */
+static void print_chain(void *ud, FILE *out) {
+  lang *L = ud;
+  for (int i = L->src.n_frames - 1; i > 0; i--) {
+    const frame *f = &L->src.frames[i];
+    char where[512];
+    diag_format_loc(f->from, where, sizeof where);
+    if (f->kind == FRAME_MACRO)
+      fprintf(out, " in macro %s called at %s\n", sym_name(f->macro->name),
+              where);
+    else
+      fprintf(out, " in %s included at %s\n", f->file->name, where);
+  }
+}
+
+void source_init(lang *L) {
+  memset(&L->src, 0, sizeof L->src);
+  L->src.last = SRCLOC_NONE;
+  diag_set_context(print_chain, L);
+}
+
+void source_free(lang *L) {
+  free(L->src.frames);
+  free(L->src.conds);
+  memset(&L->src, 0, sizeof L->src);
+  diag_set_context(NULL, NULL);
+}
+
+static void push_frame(lang *L, frame fr) {
+  source *s = &L->src;
+  if (s->n_frames == s->cap_frames) {
+    s->cap_frames = s->cap_frames ? s->cap_frames * 2 : 16;
+    s->frames = xrealloc(s->frames, (size_t)s->cap_frames * sizeof *s->frames);
+  }
+  fr.cond_base = s->n_conds;
+  if (fr.scoped) scope_push();
+  s->frames[s->n_frames++] = fr;
+}
+
+void source_push_file(lang *L, srcfile *f, srcloc from, bool scoped) {
+  frame fr = {.kind = FRAME_FILE, .file = f, .pos = 0, .end = f->n_tok - 1,
+              .from = from, .scoped = scoped};
+  push_frame(L, fr);
+}
+
+static void pop_frame(lang *L) {
+  source *s = &L->src;
+  frame *f = top(L);
+  while (s->n_conds > f->cond_base) {
+    cond *c = &s->conds[--s->n_conds];
+    diag_error(c->loc, "%s has no matching #end", cond_name(c->kind));
+  }
+  if (f->kind == FRAME_MACRO) s->macro_depth--;
+  if (f->kind == FRAME_FILE && s->n_frames > 1) s->include_depth--;
+  if (f->scoped) scope_pop();
+  s->n_frames--;
+}
+
+srcloc source_here(lang *L) {
+  if (L->src.n_frames == 0) return L->src.last;
+  frame *f = top(L);
+  uint32_t i = f->pos < f->end ? f->pos : f->end;
+  return loc_of(f, i);
+}
+
+/* ---- Raw tokens (inside a directive, no expansion) -------------------- */
+
+/* The kind of the token n places ahead in the current frame, 0 if the
+ * frame ends first. */
+static int raw_peek(lang *L, uint32_t n) {
+  frame *f = top(L);
+  return f->pos + n < f->end ? f->file->kind[f->pos + n] : 0;
+}
+
+static int raw_next(lang *L, srcloc *at) {
+  frame *f = top(L);
+  if (f->pos >= f->end) {
+    *at = loc_of(f, f->end);
+    return 0;
+  }
+  *at = loc_of(f, f->pos);
+  return f->file->kind[f->pos++];
+}
+
+static sym_id ident_at(srcloc at) {
+  srcfile *f = srcfile_get(at.file);
+  const char *p = f->text + at.off;
+  return sym_intern(p, lex_ident_len(p));
+}
+
+/* Reads the identifier a directive names; reports what it found
+ * instead. */
+static bool expect_ident(lang *L, const char *directive, sym_id *out,
+                         srcloc *at) {
+  int k = raw_next(L, at);
+  if (k == IDENT) {
+    *out = ident_at(*at);
+    return true;
+  }
+  if (k >= FIRST_KEYWORD_TOKEN && k <= LAST_KEYWORD_TOKEN)
+    diag_error(*at, "%s needs an identifier, but %s is a keyword", directive,
+               lex_token_name(k));
+  else
+    diag_error(*at, "%s needs an identifier here", directive);
+  L->aborted = true;
+  return false;
+}
+
+static bool expect_raw(lang *L, int kind, const char *what) {
+  srcloc at;
+  if (raw_next(L, &at) == kind) return true;
+  diag_error(at, "expected %s", what);
+  L->aborted = true;
+  return false;
+}
+
+/* ---- Conditions ------------------------------------------------------ */
+
+static cond *push_cond(lang *L, cond_kind kind, srcloc at) {
+  source *s = &L->src;
+  if (s->n_conds == s->cap_conds) {
+    s->cap_conds = s->cap_conds ? s->cap_conds * 2 : 16;
+    s->conds = xrealloc(s->conds, s->cap_conds * sizeof *s->conds);
+  }
+  cond *c = &s->conds[s->n_conds++];
+  memset(c, 0, sizeof *c);
+  c->kind = kind;
+  c->loc = at;
+  return c;
+}
+
+/* The innermost open block of the current frame, or NULL. */
+static cond *open_cond(lang *L) {
+  source *s = &L->src;
+  return s->n_conds > top(L)->cond_base ? &s->conds[s->n_conds - 1] : NULL;
+}
+
+/* ( FULL_EXPRESSION ) after #if, #elseif, #while. */
+static bool parse_condition(lang *L, srcloc at, bool *truth) {
+  value v;
+  if (raw_peek(L, 0) != '(') {
+    diag_error(source_here(L), "expected '(' after the directive");
+    L->aborted = true;
+    return false;
+  }
+  if (!lang_parse_nested(L, START_COND, &v, NULL)) return false;
+  if (v.kind != VAL_FLOAT) {
+    diag_error(at, "a condition must be a float, not a %s",
+               value_kind_name((value_kind)v.kind));
+    *truth = false;
+    return true;
+  }
+  *truth = expr_truth(v.u.v[0]);
+  return true;
+}
+
+/* Skips the tokens of the current frame up to the #else, #elseif or #end
+ * that belongs to the block opened at `opened`, counting nested block
+ * directives but never braces.  Returns the directive that stopped it
+ * (consumed), or 0 when the frame ended first (reported). */
+static int skip_block(lang *L, srcloc opened, const char *what,
+                      bool stop_at_else) {
+  frame *f = top(L);
+  int depth = 0;
+  while (f->pos < f->end) {
+    int k = f->file->kind[f->pos++];
+    switch (k) {
+    case D_IF: case D_IFDEF: case D_IFNDEF: case D_WHILE: case D_FOR:
+    case D_SWITCH: case D_MACRO:
+      depth++;
+      break;
+    case D_END:
+      if (depth == 0) return D_END;
+      depth--;
+      break;
+    case D_ELSE:
+    case D_ELSEIF:
+      if (depth == 0 && stop_at_else) return k;
+      break;
+    }
+  }
+  diag_error(opened, "%s has no matching #end", what);
+  L->aborted = true;
+  return 0;
+}
+
+/* After a false condition: find the branch to run, if any. */
+static void skip_to_branch(lang *L, srcloc at) {
+  for (;;) {
+    int k = skip_block(L, at, "#if", true);
+    if (k == D_ELSE) {
+      push_cond(L, COND_IF, at);
+      return;
+    }
+    if (k != D_ELSEIF) return;
+    bool truth;
+    if (!parse_condition(L, at, &truth)) return;
+    if (truth) {
+      push_cond(L, COND_IF, at);
+      return;
+    }
+  }
+}
+
+static void do_if(lang *L, srcloc at) {
+  bool truth;
+  if (!parse_condition(L, at, &truth)) return;
+  if (truth)
+    push_cond(L, COND_IF, at);
+  else
+    skip_to_branch(L, at);
+}
+
+/* #ifdef (IDENT) / #ifndef (IDENT) */
+static void do_ifdef(lang *L, bool negate, srcloc at) {
+  sym_id s;
+  srcloc nat;
+  const char *name = negate ? "#ifndef" : "#ifdef";
+  if (!expect_raw(L, '(', "'(' after #ifdef")) return;
+  if (!expect_ident(L, name, &s, &nat)) return;
+  if (!expect_raw(L, ')', "')' after the identifier")) return;
+  bool defined = sym_lookup(s) != NULL;
+  if (defined != negate)
+    push_cond(L, COND_IF, at);
+  else
+    skip_to_branch(L, at);
+}
+
+/* #else or #elseif reached while running a branch: the rest up to #end
+ * is skipped. */
+static void do_else(lang *L, int kind, srcloc at) {
+  cond *c = open_cond(L);
+  if (!c || c->kind != COND_IF) {
+    diag_error(at, "%s without #if", kind == D_ELSE ? "#else" : "#elseif");
+    L->aborted = true;
+    return;
+  }
+  srcloc opened = c->loc;
+  L->src.n_conds--;
+  skip_block(L, opened, "#if", false);
+}
+
+static long loop_limit(lang *L) {
+  return L->opt->loop_limit > 0 ? L->opt->loop_limit : LANG_LOOP_LIMIT_DEFAULT;
+}
+
+static bool count_iteration(lang *L, cond *c) {
+  if (++c->iterations <= loop_limit(L)) return true;
+  diag_error(c->loc, "%s ran more than %ld times (raise the limit with "
+                     "--max-loop)", cond_name(c->kind), loop_limit(L));
+  L->aborted = true;
+  return false;
+}
+
+static void do_while(lang *L, srcloc at) {
+  frame *f = top(L);
+  uint32_t redo = f->pos;
+  bool truth;
+  if (!parse_condition(L, at, &truth)) return;
+  if (!truth) {
+    skip_block(L, at, "#while", false);
+    return;
+  }
+  cond *c = push_cond(L, COND_WHILE, at);
+  c->redo = redo;
+}
+
+static bool for_continues(const cond *c, double v) {
+  return c->step > 0 ? v <= c->end : v >= c->end;
+}
+
+/* #for (IDENT, START, END [, STEP]) */
+static void do_for(lang *L, srcloc at) {
+  sym_id s;
+  srcloc nat;
+  if (!expect_raw(L, '(', "'(' after #for")) return;
+  if (!expect_ident(L, "#for", &s, &nat)) return;
+  if (!expect_raw(L, ',', "',' after the loop variable")) return;
+  value r;
+  if (!lang_parse_nested(L, START_FOR, &r, NULL)) return;
+  double start = r.u.v[0], end = r.u.v[1], step = r.dim > 2 ? r.u.v[2] : 1;
+  if (step == 0) {
+    diag_error(at, "#for with a step of 0 would never end");
+    L->aborted = true;
+    return;
+  }
+  sym_local(s, value_float(start), nat);
+  cond probe = {.step = step, .end = end};
+  if (!for_continues(&probe, start)) {
+    skip_block(L, at, "#for", false);
+    return;
+  }
+  cond *c = push_cond(L, COND_FOR, at);
+  c->redo = top(L)->pos;
+  c->var = s;
+  c->end = end;
+  c->step = step;
+}
+
+static void do_end(lang *L, srcloc at) {
+  cond *c = open_cond(L);
+  if (!c) {
+    diag_error(at, "#end without an open #if, #while, #for or #macro");
+    L->aborted = true;
+    return;
+  }
+  frame *f = top(L);
+  switch (c->kind) {
+  case COND_IF: L->src.n_conds--; return;
+  case COND_WHILE: {
+    if (!count_iteration(L, c)) return;
+    uint32_t after = f->pos;
+    f->pos = c->redo;
+    bool truth;
+    srcloc opened = c->loc;
+    if (!parse_condition(L, opened, &truth)) return;
+    if (!truth) {
+      f->pos = after;
+      L->src.n_conds--;
+    }
+    return;
+  }
+  case COND_FOR: {
+    if (!count_iteration(L, c)) return;
+    binding *b = sym_lookup(c->var);
+    if (!b || b->val.kind != VAL_FLOAT) {
+      diag_error(at, "the #for loop variable %s is no longer a float",
+                 sym_name(c->var));
+      L->aborted = true;
+      return;
+    }
+    double v = b->val.u.v[0] + c->step;
+    b->val = value_float(v);
+    if (for_continues(c, v))
+      f->pos = c->redo;
+    else
+      L->src.n_conds--;
+    return;
+  }
+  }
+}
+
+/* ---- Declarations ---------------------------------------------------- */
+
+static void do_declare(lang *L, bool local, srcloc at) {
+  (void)at;
+  sym_id s;
+  srcloc nat;
+  const char *name = local ? "#local" : "#declare";
+  if (!expect_ident(L, name, &s, &nat)) return;
+  if (!expect_raw(L, '=', "'=' after the identifier")) return;
+  value v;
+  if (!lang_parse_nested(L, START_DECL, &v, NULL)) return;
+  if (!value_is_numeric(&v) && raw_peek(L, 0) == ';') top(L)->pos++;
+  if (v.kind == VAL_NONE) return;
+  if (local)
+    sym_local(s, v, nat);
+  else
+    sym_declare(s, v, nat);
+}
+
+static void do_undef(lang *L, srcloc at) {
+  (void)at;
+  sym_id s;
+  srcloc nat;
+  if (!expect_ident(L, "#undef", &s, &nat)) return;
+  if (!sym_undef(s))
+    diag_warning(nat, "#undef %s: it was not declared", sym_name(s));
+}
+
+static void do_version(lang *L, srcloc at) {
+  value v;
+  if (!lang_parse_nested(L, START_FLOAT, &v, NULL)) return;
+  if (v.kind != VAL_FLOAT) {
+    diag_error(at, "#version needs a float");
+    return;
+  }
+  L->version = v.u.v[0];
+  L->version_set = true;
+}
+
+static void do_message(lang *L, int kind, srcloc at) {
+  value v;
+  if (!lang_parse_nested(L, START_STRING, &v, NULL)) return;
+  const char *text = v.u.str->s;
+  switch (kind) {
+  case D_DEBUG:
+    fputs(text, L->opt->debug_out ? L->opt->debug_out : stderr);
+    break;
+  case D_WARNING: diag_warning(at, "%s", text); break;
+  default:
+    diag_error(at, "%s", text);
+    L->aborted = true;
+    break;
+  }
+}
+
+/* ---- Include --------------------------------------------------------- */
+
+static bool readable(const char *path) {
+  return access(path, R_OK) == 0;
+}
+
+/* Looks for name in the scene's folder, each +L path and the installed
+ * include folder, in that order; a name without an extension is also
+ * tried with ".inc", as POV-Ray does. */
+static char *find_include(lang *L, const char *name) {
+  if (name[0] == '/') return readable(name) ? xstrdup(name) : NULL;
+  const char *dirs[64];
+  int n = 0;
+  dirs[n++] = L->src.scene_dir ? L->src.scene_dir : ".";
+  for (int i = 0; i < L->opt->n_include_paths && n < 63; i++)
+    dirs[n++] = L->opt->include_paths[i];
+  if (L->opt->install_include_dir && n < 64) dirs[n++] = L->opt->install_include_dir;
+  const char *base = strrchr(name, '/');
+  bool has_ext = strchr(base ? base : name, '.') != NULL;
+  size_t cap = strlen(name) + 8;
+  for (int i = 0; i < n; i++) cap = strlen(dirs[i]) + strlen(name) + 8 > cap ? strlen(dirs[i]) + strlen(name) + 8 : cap;
+  char *path = xmalloc(cap);
+  for (int ext = 0; ext < (has_ext ? 1 : 2); ext++) {
+    for (int i = 0; i < n; i++) {
+      snprintf(path, cap, "%s/%s%s", dirs[i], name, ext ? ".inc" : "");
+      if (readable(path)) return path;
+    }
+  }
+  free(path);
+  return NULL;
+}
+
+static void do_include(lang *L, srcloc at) {
+  value v;
+  if (!lang_parse_nested(L, START_STRING, &v, NULL)) return;
+  const char *name = v.u.str->s;
+  if (L->src.include_depth >= LANG_MAX_INCLUDE_DEPTH) {
+    diag_error(at, "includes nested more than %d deep (does \"%s\" include "
+                   "itself?)", LANG_MAX_INCLUDE_DEPTH, name);
+    L->aborted = true;
+    return;
+  }
+  char *path = find_include(L, name);
+  if (!path) {
+    diag_error(at, "cannot find include file \"%s\" (looked in the scene's "
+                   "folder, the +L paths and %s)", name,
+               L->opt->install_include_dir ? L->opt->install_include_dir
+                                           : "no installed folder");
+    L->aborted = true;
+    return;
+  }
+  srcfile *f = srcfile_load(path, path);
+  if (!f) {
+    diag_error(at, "cannot read include file \"%s\": %s", path, strerror(errno));
+    free(path);
+    L->aborted = true;
+    return;
+  }
+  free(path);
+  if (!f->lexed_ok) {
+    L->aborted = true;
+    return;
+  }
+  L->src.include_depth++;
+  source_push_file(L, f, at, true);
+}
+
+/* ---- Macros ---------------------------------------------------------- */
+
+/* #macro NAME ( [PARAM [, PARAM]...] ) BODY #end */
+static void do_macro(lang *L, srcloc at) {
+  sym_id name;
+  srcloc nat;
+  if (!expect_ident(L, "#macro", &name, &nat)) return;
+  if (!expect_raw(L, '(', "'(' after the macro's name")) return;
+  sym_id params[256];
+  int n = 0;
+  if (raw_peek(L, 0) == ')') {
+    top(L)->pos++;
+  } else {
+    for (;;) {
+      sym_id p;
+      srcloc pat;
+      if (!expect_ident(L, "a macro parameter", &p, &pat)) return;
+      if (n == 256) {
+        diag_error(pat, "a macro takes at most 256 parameters");
+        L->aborted = true;
+        return;
+      }
+      params[n++] = p;
+      srcloc sep_at;
+      int sep = raw_next(L, &sep_at);
+      if (sep == ')') break;
+      if (sep != ',') {
+        diag_error(sep_at, "expected ',' or ')' in the macro's parameters");
+        L->aborted = true;
+        return;
+      }
+    }
+  }
+  frame *f = top(L);
+  uint32_t body = f->pos;
+  if (skip_block(L, at, "#macro", false) != D_END) return;
+  macro_def *m = ARENA_NEW(L->mem, macro_def);
+  m->name = name;
+  m->n_params = n;
+  m->params = arena_dup(L->mem, params, sizeof *params * (size_t)(n ? n : 1));
+  m->file = f->file;
+  m->body = body;
+  m->end = f->pos - 1; /* the #end token */
+  m->loc = nat;
+  value v = {.kind = VAL_MACRO};
+  v.u.macro = m;
+  sym_declare(name, v, nat);
+}
+
+typedef struct macro_arg {
+  value val;
+  binding *ref; /* by reference: the caller's binding */
+} macro_arg;
+
+/* One argument: a lone declared identifier is passed by reference, as in
+ * POV-Ray; anything else is parsed as a value.  *term is ',' or ')'. */
+static bool parse_macro_arg(lang *L, macro_arg *a, int *term) {
+  int next = raw_peek(L, 1);
+  if (raw_peek(L, 0) == IDENT && (next == ',' || next == ')')) {
+    srcloc at;
+    raw_next(L, &at);
+    binding *b = sym_lookup(ident_at(at));
+    if (b && b->val.kind != VAL_MACRO) {
+      a->ref = b;
+      a->val = b->val;
+      raw_next(L, &at);
+      *term = next;
+      return true;
+    }
+    top(L)->pos--;
+  }
+  a->ref = NULL;
+  return lang_parse_nested(L, START_ARG, &a->val, term);
+}
+
+static void call_macro(lang *L, const macro_def *m, srcloc at) {
+  if (raw_peek(L, 0) != '(') {
+    diag_error(at, "macro %s needs its arguments: %s(...)", sym_name(m->name),
+               sym_name(m->name));
+    L->aborted = true;
+    return;
+  }
+  top(L)->pos++;
+  macro_arg *args = xcalloc((size_t)(m->n_params + 1), sizeof *args);
+  int n = 0;
+  if (raw_peek(L, 0) == ')') {
+    top(L)->pos++;
+  } else {
+    for (;;) {
+      macro_arg a;
+      int term;
+      if (!parse_macro_arg(L, &a, &term)) {
+        free(args);
+        return;
+      }
+      if (n < m->n_params) args[n] = a;
+      n++;
+      if (term == ')') break;
+    }
+  }
+  if (n != m->n_params) {
+    diag_error(at, "macro %s takes %d argument%s, not %d", sym_name(m->name),
+               m->n_params, m->n_params == 1 ? "" : "s", n);
+    diag_note(m->loc, "%s is defined here", sym_name(m->name));
+    free(args);
+    L->aborted = true;
+    return;
+  }
+  if (L->src.macro_depth >= LANG_MAX_MACRO_DEPTH) {
+    diag_error(at, "macros nested more than %d deep (runaway recursion in "
+                   "%s?)", LANG_MAX_MACRO_DEPTH, sym_name(m->name));
+    free(args);
+    L->aborted = true;
+    return;
+  }
+  frame fr = {.kind = FRAME_MACRO, .file = m->file, .pos = m->body,
+              .end = m->end, .from = at, .scoped = true, .macro = m};
+  push_frame(L, fr);
+  L->src.macro_depth++;
+  for (int i = 0; i < n; i++) {
+    if (args[i].ref)
+      sym_bind_ref(m->params[i], args[i].ref, at);
+    else
+      sym_local(m->params[i], args[i].val, at);
+  }
+  free(args);
+}
+
+/* ---- Delivery -------------------------------------------------------- */
+
+static void directive(lang *L, int kind, srcloc at) {
+  switch (kind) {
+  case D_DECLARE: do_declare(L, false, at); return;
+  case D_LOCAL: do_declare(L, true, at); return;
+  case D_UNDEF: do_undef(L, at); return;
+  case D_INCLUDE: do_include(L, at); return;
+  case D_VERSION: do_version(L, at); return;
+  case D_IF: do_if(L, at); return;
+  case D_IFDEF: do_ifdef(L, false, at); return;
+  case D_IFNDEF: do_ifdef(L, true, at); return;
+  case D_ELSE:
+  case D_ELSEIF: do_else(L, kind, at); return;
+  case D_END: do_end(L, at); return;
+  case D_WHILE: do_while(L, at); return;
+  case D_FOR: do_for(L, at); return;
+  case D_MACRO: do_macro(L, at); return;
+  case D_DEBUG:
+  case D_WARNING:
+  case D_ERROR: do_message(L, kind, at); return;
+  }
+  diag_error(at, "%s is not supported by scry yet", lex_token_name(kind));
+  L->aborted = true;
+}
+
+/* The identifier token the parser sees for a value of each kind. */
+static int id_token(value_kind k) {
+  switch (k) {
+  case VAL_FLOAT:
+  case VAL_VECTOR:
+  case VAL_COLOUR: return NUM_ID;
+  case VAL_STRING: return STRING_ID;
+  case VAL_OBJECT: return OBJECT_ID;
+  case VAL_TEXTURE: return TEXTURE_ID;
+  case VAL_PIGMENT: return PIGMENT_ID;
+  case VAL_FINISH: return FINISH_ID;
+  case VAL_INTERIOR: return INTERIOR_ID;
+  case VAL_TRANSFORM: return TRANSFORM_ID;
+  case VAL_CAMERA: return CAMERA_ID;
+  default: return MACRO_ID;
+  }
+}
+
+static int deliver_string(lang *L, srcfile *file, srcloc at, YYSTYPE *lval) {
+  const char *p = file->text + at.off;
+  size_t n = 0;
+  while (p[n + 1] && p[n + 1] != '"') n += p[n + 1] == '\\' && p[n + 2] ? 2 : 1;
+  char *buf = xmalloc(n + 2);
+  size_t literal, bad;
+  long len = lex_string(p, buf, &literal, &bad);
+  if (len < 0) {
+    srcloc bat = {at.file, at.off + (uint32_t)bad};
+    diag_warning(bat, "unknown escape sequence '\\%c' in a string", p[bad + 1]);
+    len = (long)strlen(buf);
+  }
+  lval->val = value_string(L, buf, (size_t)len);
+  free(buf);
+  return STRING;
+}
+
+int source_next(lang *L, void *lvalp, srcloc *loc) {
+  YYSTYPE *lval = lvalp;
+  source *s = &L->src;
+  for (;;) {
+    if (L->aborted || diag_too_many() || s->n_frames == 0) return 0;
+    frame *f = top(L);
+    if (f->pos >= f->end) {
+      s->last = loc_of(f, f->end);
+      pop_frame(L);
+      continue;
+    }
+    uint32_t i = f->pos++;
+    int kind = f->file->kind[i];
+    *loc = loc_of(f, i);
+    s->last = *loc;
+    if (kind >= D_BREAK && kind <= D_WRITE) {
+      directive(L, kind, *loc);
+      continue;
+    }
+    switch (kind) {
+    case NUMBER: lval->num = lex_number(f->file->text + loc->off, NULL); return NUMBER;
+    case STRING: return deliver_string(L, f->file, *loc, lval);
+    case IDENT: {
+      sym_id sym = ident_at(*loc);
+      binding *b = sym_lookup(sym);
+      if (!b) {
+        lval->sym = sym;
+        return IDENT;
+      }
+      if (b->val.kind == VAL_MACRO) {
+        call_macro(L, b->val.u.macro, *loc);
+        continue;
+      }
+      lval->val = b->val;
+      return id_token((value_kind)b->val.kind);
+    }
+    }
+    return kind;
+  }
+}

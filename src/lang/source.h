@@ -1,0 +1,82 @@
+/* The token source: sits between the cached token arrays and the parser
+ * and resolves POV-Ray's directives on the token stream.
+ *
+ *   - #if / #ifdef / #ifndef / #else / #elseif evaluate their condition
+ *     and skip token ranges, counting nested directives only (never
+ *     braces, which is what lets `#if (M) merge { #else union { #end`
+ *     work);
+ *   - #while / #for replay a token range;
+ *   - a macro call parses and binds its arguments in a new scope and
+ *     replays the body's tokens;
+ *   - #include pushes the file's cached tokens in a new scope;
+ *   - #declare / #local parse their value with a nested parse and bind it;
+ *   - identifiers are looked up when delivered, and delivered as a token
+ *     of their value's kind carrying a copy of the value.
+ *
+ * A stack of frames (file, macro call) records where each token came
+ * from, so that every message can show the chain that led to it. */
+#ifndef SCRY_LANG_SOURCE_H
+#define SCRY_LANG_SOURCE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "lang/diag.h"
+#include "lang/srcfile.h"
+#include "lang/symtab.h"
+
+struct lang;
+
+typedef enum frame_kind { FRAME_FILE, FRAME_MACRO } frame_kind;
+
+typedef struct frame {
+  frame_kind kind;
+  srcfile *file;
+  uint32_t pos, end; /* next token, end of range (exclusive) */
+  uint32_t cond_base; /* first entry of the cond stack owned by the frame */
+  srcloc from;        /* the #include or the macro call */
+  bool scoped;        /* pushed a scope, popped with the frame */
+  const struct macro_def *macro;
+} frame;
+
+typedef enum cond_kind { COND_IF, COND_WHILE, COND_FOR } cond_kind;
+
+/* An open #if, #while or #for. */
+typedef struct cond {
+  cond_kind kind;
+  srcloc loc;          /* the directive, for "no #end" messages */
+  uint32_t redo;       /* loops: token index of the condition */
+  long iterations;
+  sym_id var;          /* #for: the loop variable */
+  double end, step;
+} cond;
+
+typedef struct macro_def {
+  sym_id name;
+  sym_id *params;
+  int n_params;
+  srcfile *file;
+  uint32_t body, end; /* token range of the body */
+  srcloc loc;
+} macro_def;
+
+typedef struct source {
+  frame *frames;
+  int n_frames, cap_frames;
+  cond *conds;
+  uint32_t n_conds, cap_conds;
+  int macro_depth, include_depth;
+  srcloc last; /* the last token delivered, for messages at the end */
+  const char *scene_dir;
+} source;
+
+void source_init(struct lang *L);
+void source_free(struct lang *L);
+/* Starts reading file f in a file frame (the main scene or a string). */
+void source_push_file(struct lang *L, srcfile *f, srcloc from, bool scoped);
+/* Next token for the parser; 0 at the end of the input. */
+int source_next(struct lang *L, void *lval, srcloc *loc);
+/* Where the token source is now (for messages about the next token). */
+srcloc source_here(struct lang *L);
+
+#endif

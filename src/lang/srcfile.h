@@ -1,0 +1,45 @@
+/* Scene files and their tokens.  A file is read and lexed exactly once;
+ * its tokens are kept in two parallel arrays (kind and byte offset) for
+ * the life of the parse, so that loops, macros and repeated includes
+ * replay them without lexing again.  A token's text is not copied: the
+ * file text stays in memory and numbers, strings and names are decoded
+ * from it when the token is delivered. */
+#ifndef SCRY_LANG_SRCFILE_H
+#define SCRY_LANG_SRCFILE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "lang/diag.h"
+
+typedef struct srcfile {
+  uint32_t id;
+  char *path;    /* as opened */
+  char *name;    /* as shown in messages */
+  char *dir;     /* folder of path, for relative includes */
+  char *text;    /* NUL-terminated */
+  uint32_t len;
+  uint32_t *line_start; /* offsets of line starts, computed on demand */
+  uint32_t n_lines;
+  uint16_t *kind; /* token kinds; the last is 0 (end of file) */
+  uint32_t *pos;  /* token start offsets */
+  uint32_t n_tok; /* including the end token */
+  bool lexed_ok;
+} srcfile;
+
+/* Reads and lexes path.  Returns NULL when the file cannot be read (the
+ * caller reports that, since it knows who asked).  Lexical errors are
+ * reported with their location and leave lexed_ok false.  The same path
+ * is loaded only once. */
+srcfile *srcfile_load(const char *path, const char *name);
+/* A file made from a string (command-line declarations, tests). */
+srcfile *srcfile_from_string(const char *name, const char *text);
+srcfile *srcfile_get(uint32_t id);
+void srcfile_linecol(srcfile *f, uint32_t off, uint32_t *line,
+                     uint32_t *col);
+/* The text of the line holding off, without its newline. */
+const char *srcfile_line(srcfile *f, uint32_t off, size_t *len);
+void srcfile_free_all(void);
+
+#endif

@@ -1,0 +1,90 @@
+/* Values of the scene language.  A value is small and copied by value:
+ * numbers and vectors inline, everything heavier by pointer to data that
+ * is immutable once bound (the evaluator copies before modifying). */
+#ifndef SCRY_LANG_VALUE_H
+#define SCRY_LANG_VALUE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "math/vec.h"
+#include "math/xform.h"
+#include "scene/scene.h"
+
+/* Value kinds with the names used in messages.  The order is fixed: the
+ * token source maps each kind to the identifier token the parser sees. */
+#define VALUE_KINDS(X)                                                        \
+  X(NONE, "nothing")                                                          \
+  X(FLOAT, "float")                                                           \
+  X(VECTOR, "vector")                                                         \
+  X(COLOUR, "color")                                                          \
+  X(STRING, "string")                                                         \
+  X(OBJECT, "object")                                                         \
+  X(TEXTURE, "texture")                                                       \
+  X(PIGMENT, "pigment")                                                       \
+  X(FINISH, "finish")                                                         \
+  X(INTERIOR, "interior")                                                     \
+  X(TRANSFORM, "transform")                                                   \
+  X(CAMERA, "camera")                                                         \
+  X(MACRO, "macro")
+
+typedef enum value_kind {
+#define VALUE_ENUM(id, name) VAL_##id,
+  VALUE_KINDS(VALUE_ENUM)
+#undef VALUE_ENUM
+      VAL_KIND_COUNT
+} value_kind;
+
+/* A string: immutable, NUL-terminated, with its length. */
+typedef struct vstring {
+  size_t len;
+  char s[];
+} vstring;
+
+struct macro_def;
+
+typedef struct value {
+  uint8_t kind; /* value_kind */
+  uint8_t dim;  /* VAL_VECTOR: 2..5 components; VAL_COLOUR: 5 */
+  union {
+    double v[5]; /* VAL_FLOAT uses v[0] */
+    const vstring *str;
+    object *obj;
+    texture *tex;
+    const pigment *pig;
+    const finish *fin;
+    const interior *inter;
+    const xform *xf;
+    const camera *cam;
+    const struct macro_def *macro;
+  } u;
+} value;
+
+const char *value_kind_name(value_kind k);
+
+static inline value value_float(double f) {
+  value v = {.kind = VAL_FLOAT, .dim = 1};
+  v.u.v[0] = f;
+  return v;
+}
+value value_vector(int dim, const double *c);
+static inline value value_vec3(vec3 a) {
+  double c[3] = {a.x, a.y, a.z};
+  return value_vector(3, c);
+}
+value value_colour(double r, double g, double b, double f, double t);
+static inline bool value_is_numeric(const value *v) {
+  return v->kind == VAL_FLOAT || v->kind == VAL_VECTOR ||
+         v->kind == VAL_COLOUR;
+}
+
+/* Promotion as POV-Ray does it: a float fills every component; a shorter
+ * vector is padded with zeros.  The value must be numeric. */
+void value_components(const value *v, int dim, double *out);
+vec3 value_to_vec3(const value *v);
+/* Colour from a numeric value: a float fills all five components, a
+ * vector is padded with zeros (POV-Ray's promotion). */
+rgbft value_to_rgbft(const value *v);
+
+#endif

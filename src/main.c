@@ -1,0 +1,194 @@
+/* scry: renders a POV-Ray 3.7 scene file to a PNG image.
+ *
+ *   options -> parse (src/lang) -> scene -> render (src/render) -> PNG
+ *
+ * Exit status: 0 success; 1 the scene could not be read, parsed or
+ * rendered, or the image not written; 2 a wrong command line. */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "cli/options.h"
+#include "image/image.h"
+#include "image/png.h"
+#include "lang/diag.h"
+#include "lang/lang.h"
+#include "lang/srcfile.h"
+#include "render/render.h"
+#include "render/stats.h"
+#include "scene/scene.h"
+#include "util/arena.h"
+
+enum { EXIT_SCENE = 1, EXIT_USAGE = 2 };
+
+static bool is_dir(const char *p) {
+  struct stat st;
+  return stat(p, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+static bool exists(const char *p) {
+  return access(p, F_OK) == 0;
+}
+
+/* The scene name: the input's file name without folder and extension. */
+static char *scene_name(const char *input) {
+  const char *base = strrchr(input, '/');
+  base = base ? base + 1 : input;
+  char *name = xstrdup(base);
+  char *dot = strrchr(name, '.');
+  if (dot && dot != name) *dot = '\0';
+  return name;
+}
+
+/* +O given or not, a folder or a file: where the PNG goes. */
+static char *output_path(const options *o) {
+  char *name = scene_name(o->input);
+  char *out;
+  if (!o->output || !*o->output) {
+    out = xmalloc(strlen(name) + 5);
+    sprintf(out, "%s.png", name);
+  } else if (o->output[strlen(o->output) - 1] == '/' || is_dir(o->output)) {
+    out = xmalloc(strlen(o->output) + strlen(name) + 6);
+    sprintf(out, "%s%s%s.png", o->output,
+            o->output[strlen(o->output) - 1] == '/' ? "" : "/", name);
+  } else {
+    out = xstrdup(o->output);
+  }
+  free(name);
+  return out;
+}
+
+/* POV-Ray assumes .pov when the name has no extension and the file is
+ * not there as given. */
+static char *input_path(const char *input) {
+  if (exists(input) || strchr(strrchr(input, '/') ? strrchr(input, '/') : input, '.'))
+    return xstrdup(input);
+  char *p = xmalloc(strlen(input) + 5);
+  sprintf(p, "%s.pov", input);
+  if (exists(p)) return p;
+  free(p);
+  return xstrdup(input);
+}
+
+/* The include-scenes/ folder: installed, or the source tree's when scry
+ * runs from its build folder without being installed. */
+static const char *include_dir(void) {
+  const char *env = getenv("SCRY_INCLUDE_DIR");
+  if (env && *env) return env;
+  if (is_dir(SCRY_INSTALL_INCLUDE_DIR)) return SCRY_INSTALL_INCLUDE_DIR;
+  return SCRY_SOURCE_INCLUDE_DIR;
+}
+
+static void print_times(double parse, const render_times *rt) {
+  fprintf(stderr, "Parse time   %10.3f s\n", parse);
+  fprintf(stderr, "Build time   %10.3f s\n", rt->prepare);
+  fprintf(stderr, "Render time  %10.3f s\n", rt->render);
+}
+
+static int render_and_write(const options *o, scene *s, const char *out,
+                            double parse_time) {
+  framebuf fb;
+  if (!framebuf_init(&fb, o->width, o->height)) {
+    diag_plain(DIAG_ERROR, "out of memory for a %dx%d image", o->width, o->height);
+    return EXIT_SCENE;
+  }
+  render_options ro = {o->width, o->height, o->threads,
+                       !o->quiet && isatty(STDERR_FILENO)};
+  render_stats st;
+  render_times rt;
+  render_scene(s, &ro, &fb, &st, &rt);
+  image8 img;
+  if (!image8_init(&img, o->width, o->height)) {
+    framebuf_free(&fb);
+    diag_plain(DIAG_ERROR, "out of memory");
+    return EXIT_SCENE;
+  }
+  encoding enc = {s->gamma_on, s->assumed_gamma > 0 ? s->assumed_gamma : 1};
+  framebuf_encode(&fb, &enc, &img);
+  framebuf_free(&fb);
+  int status = 0;
+  if (o->file_output) {
+    char err[1024];
+    if (!png_write_rgb8(out, &img, err, sizeof err)) {
+      diag_plain(DIAG_ERROR, "%s", err);
+      status = EXIT_SCENE;
+    }
+  }
+  image8_free(&img);
+  if (o->stats) {
+    print_times(parse_time, &rt);
+    stats_print(stderr, &st);
+  }
+  return status;
+}
+
+int main(int argc, char **argv) {
+  options o;
+  options_init(&o);
+  if (options_parse(&o, argc, argv) != OPTIONS_OK) {
+    fprintf(stderr, "try 'scry --help'\n");
+    options_free(&o);
+    return EXIT_USAGE;
+  }
+  if (o.help) {
+    options_usage(stdout);
+    options_free(&o);
+    return 0;
+  }
+  if (o.version) {
+    printf("scry %s\n", PACKAGE_VERSION);
+    options_free(&o);
+    return 0;
+  }
+  if (!o.input) {
+    fprintf(stderr, "scry: error: no scene file given\ntry 'scry --help'\n");
+    options_free(&o);
+    return EXIT_USAGE;
+  }
+  char *input = input_path(o.input);
+  char *out = output_path(&o);
+  if (o.quiet) diag_set_quiet_warnings(true);
+  int status = 0;
+  char err[1024];
+  if (!o.parse_only && o.file_output && !png_check_writable(out, err, sizeof err)) {
+    diag_plain(DIAG_ERROR, "%s", err);
+    status = EXIT_SCENE;
+    goto done;
+  }
+  lang_options lo;
+  memset(&lo, 0, sizeof lo);
+  lo.include_paths = (const char **)o.lib_paths;
+  lo.n_include_paths = o.n_lib_paths;
+  lo.install_include_dir = include_dir();
+  lo.declare_names = (const char **)o.declare_names;
+  lo.declare_values = o.declare_values;
+  lo.n_declares = o.n_declares;
+  lo.loop_limit = o.loop_limit;
+  lo.image_width = o.width;
+  lo.image_height = o.height;
+  lo.dump_ast = o.dump_ast;
+  lo.dump_out = stdout;
+  scene s;
+  scene_init(&s);
+  double t0 = render_clock();
+  bool ok = lang_parse_file(&s, input, &lo);
+  double parse_time = render_clock() - t0;
+  if (!ok) {
+    int n = diag_error_count();
+    if (n > 0)
+      fprintf(stderr, "scry: %d error%s; no image written\n", n, n == 1 ? "" : "s");
+    status = EXIT_SCENE;
+  } else if (!o.parse_only) {
+    status = render_and_write(&o, &s, out, parse_time);
+  }
+  scene_free(&s);
+  srcfile_free_all();
+done:
+  free(input);
+  free(out);
+  options_free(&o);
+  return status;
+}

@@ -1,0 +1,61 @@
+/* Three-component vectors in double precision.  Everything geometric in
+ * scry is a vec3; all operations are inline and side-effect free. */
+#ifndef SCRY_MATH_VEC_H
+#define SCRY_MATH_VEC_H
+
+#include <math.h>
+
+typedef struct vec3 {
+  double x, y, z;
+} vec3;
+
+static inline vec3 v3(double x, double y, double z) {
+  vec3 r = {x, y, z};
+  return r;
+}
+static inline vec3 v3_add(vec3 a, vec3 b) {
+  return v3(a.x + b.x, a.y + b.y, a.z + b.z);
+}
+static inline vec3 v3_sub(vec3 a, vec3 b) {
+  return v3(a.x - b.x, a.y - b.y, a.z - b.z);
+}
+static inline vec3 v3_mul(vec3 a, vec3 b) {
+  return v3(a.x * b.x, a.y * b.y, a.z * b.z);
+}
+static inline vec3 v3_scale(vec3 a, double s) {
+  return v3(a.x * s, a.y * s, a.z * s);
+}
+/* a + b*s, the point along a ray */
+static inline vec3 v3_madd(vec3 a, vec3 b, double s) {
+  return v3(a.x + b.x * s, a.y + b.y * s, a.z + b.z * s);
+}
+static inline vec3 v3_neg(vec3 a) {
+  return v3(-a.x, -a.y, -a.z);
+}
+static inline double v3_dot(vec3 a, vec3 b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+static inline vec3 v3_cross(vec3 a, vec3 b) {
+  return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z,
+            a.x * b.y - a.y * b.x);
+}
+static inline double v3_len(vec3 a) {
+  return sqrt(v3_dot(a, a));
+}
+/* Unit vector along a; the zero vector stays zero rather than becoming
+ * NaN, so that callers can test for it. */
+static inline vec3 v3_norm(vec3 a) {
+  double l = v3_len(a);
+  return l > 0 ? v3_scale(a, 1.0 / l) : a;
+}
+static inline double v3_comp(vec3 a, int axis) {
+  return axis == 0 ? a.x : axis == 1 ? a.y : a.z;
+}
+static inline vec3 v3_min(vec3 a, vec3 b) {
+  return v3(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z));
+}
+static inline vec3 v3_max(vec3 a, vec3 b) {
+  return v3(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z));
+}
+
+#endif

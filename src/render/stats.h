@@ -1,0 +1,46 @@
+/* Render statistics: rays by kind and intersection tests by shape kind.
+ * Each worker thread counts into its own block (no sharing, no atomics);
+ * the blocks are summed when the render ends. */
+#ifndef SCRY_RENDER_STATS_H
+#define SCRY_RENDER_STATS_H
+
+#include <stdint.h>
+#include <stdio.h>
+
+#include "shapes/shape.h"
+
+#define RAY_KINDS(X)                                                          \
+  X(CAMERA, "camera")                                                         \
+  X(SHADOW, "shadow")                                                         \
+  X(REFLECTED, "reflected")                                                   \
+  X(REFRACTED, "refracted")                                                   \
+  X(TRANSMITTED, "transmitted")
+
+typedef enum ray_kind {
+#define RAY_ENUM(id, name) RAY_##id,
+  RAY_KINDS(RAY_ENUM)
+#undef RAY_ENUM
+      RAY_KIND_COUNT
+} ray_kind;
+
+typedef struct render_stats {
+  uint64_t rays[RAY_KIND_COUNT];
+  uint64_t tests[SHAPE_KIND_COUNT], hits[SHAPE_KIND_COUNT];
+  uint64_t bbox_tests;
+  uint64_t max_level;
+} render_stats;
+
+/* The block the calling thread counts into; NULL counts nothing. */
+extern _Thread_local render_stats *stats_current;
+
+static inline void stats_ray(ray_kind k) {
+  if (stats_current) stats_current->rays[k]++;
+}
+static inline void stats_bbox(void) {
+  if (stats_current) stats_current->bbox_tests++;
+}
+
+void stats_add(render_stats *sum, const render_stats *part);
+void stats_print(FILE *out, const render_stats *s);
+
+#endif

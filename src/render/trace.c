@@ -1,0 +1,290 @@
+#include "render/trace.h"
+
+#include <math.h>
+
+#include "render/stats.h"
+
+/* Tolerances, all POV-Ray 3.7's values (POVRAY-PARITY.md, tracing):
+ * MIN_ISECT_DEPTH  a hit closer than this to the ray origin is the surface
+ *                  the ray starts on (secondary rays are not offset);
+ * SHADOW_TOLERANCE a shadow ray ignores hits this close to either end, so
+ *                  that a surface does not shadow itself;
+ * MAX_DISTANCE     hits farther than this are dropped;
+ * NO_LIGHT         a light this close to grazing (N.L) lights nothing. */
+#define MIN_ISECT_DEPTH 1e-4
+#define SHADOW_TOLERANCE 1e-3
+#define MAX_DISTANCE 1e7
+#define NO_LIGHT 1e-10
+/* A transparent object in a shadow ray's way is passed by moving on from
+ * its hit by this much, so that the same hit is not found again. */
+#define SHADOW_STEP 1e-6
+/* Relative indices of refraction this close to 1 bend nothing. */
+#define IOR_SAME 1e-10
+
+static const texture default_texture = {&pigment_default, &finish_default,
+                                        NULL, NULL};
+
+void tracer_init(tracer *t, const world *w) {
+  t->w = w;
+  t->s = w->scene;
+  t->legacy_opacity = !(t->s->version_set && t->s->version >= 3.7);
+}
+
+static const texture *texture_of(const object *o) {
+  return o->tex ? o->tex : &default_texture;
+}
+
+static rgbft pigment_at(const pigment *p, vec3 where) {
+  (void)where;
+  return p->colour;
+}
+
+/* What a surface lets through, per channel: C*f + t for each layer
+ * (POVRAY-PARITY.md, layers). */
+static rgb surface_filter(const texture *tex, vec3 p) {
+  rgb f = rgb_grey(1);
+  for (const texture *l = tex; l; l = l->next) {
+    rgbft c = pigment_at(l->pigment, p);
+    f = rgb_mul(f, rgb_make(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t));
+  }
+  return f;
+}
+
+/* The light that reaches p from l along dir (unit) over dist: objects in
+ * between block it, transparent ones filter it (without bending it). */
+static rgb shadow_filter(const tracer *t, vec3 p, vec3 dir, double dist) {
+  rgb light = rgb_grey(1);
+  ray r = {p, dir};
+  double tmin = SHADOW_TOLERANCE, tmax = dist - SHADOW_TOLERANCE;
+  while (tmin < tmax) {
+    hit h;
+    stats_ray(RAY_SHADOW);
+    if (!world_intersect(t->w, &r, tmin, tmax, &h)) break;
+    if (h.obj->flags & OBJ_NO_SHADOW) {
+      tmin = h.t + SHADOW_STEP;
+      continue;
+    }
+    vec3 q = v3_madd(p, dir, h.t);
+    light = rgb_mul(light, surface_filter(texture_of(h.obj), q));
+    if (rgb_max(light) <= 0) return rgb_grey(0);
+    tmin = h.t + SHADOW_STEP;
+  }
+  return light;
+}
+
+/* Light fading (POVRAY-PARITY.md, lighting). */
+static double light_fade(const light *l, double d) {
+  if (l->fade_power <= 0 || l->fade_distance == 0) return 1;
+  return 2 / (1 + pow(d / l->fade_distance, l->fade_power));
+}
+
+/* Highlight colour of a metallic finish: the light tinted by the pigment,
+ * less so at grazing angles. */
+static rgb metallic_tint(rgb light, rgb c, double m, double n_dot_l) {
+  if (m == 0) return light;
+  double x = acos(fmin(1, fmax(-1, n_dot_l))) / (M_PI / 2);
+  double f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
+  f = fmin(1, fmax(0, f));
+  return rgb_make(light.r * (1 + m * (1 - f) * (c.r - 1)),
+                  light.g * (1 + m * (1 - f) * (c.g - 1)),
+                  light.b * (1 + m * (1 - f) * (c.b - 1)));
+}
+
+typedef struct surface {
+  vec3 p, n; /* point, normal facing the incoming ray */
+  vec3 in;   /* incoming direction (unit) */
+} surface;
+
+/* Diffuse and highlights of one layer from all lights. */
+static rgb direct_light(const tracer *t, const surface *sf, const finish *f,
+                        rgb colour, double opacity) {
+  rgb sum = rgb_grey(0);
+  for (uint32_t i = 0; i < t->w->n_lights; i++) {
+    const light *l = t->w->lights[i];
+    vec3 to = v3_sub(l->pos, sf->p);
+    double dist = v3_len(to);
+    if (dist <= 0) continue;
+    vec3 ldir = v3_scale(to, 1 / dist);
+    double n_dot_l = v3_dot(sf->n, ldir);
+    if (n_dot_l < NO_LIGHT) continue;
+    rgb lc = rgb_scale(l->colour, light_fade(l, dist));
+    if (!l->shadowless) {
+      lc = rgb_mul(lc, shadow_filter(t, sf->p, ldir, dist));
+      if (rgb_max(lc) <= 0) continue;
+    }
+    if (f->diffuse != 0) {
+      double k = f->brilliance == 1 ? n_dot_l : pow(n_dot_l, f->brilliance);
+      sum = rgb_add(sum, rgb_scale(rgb_mul(lc, colour), f->diffuse * k * opacity));
+    }
+    if (l->shadowless) continue; /* shadowless lights make no highlights */
+    if (f->phong > 0) {
+      vec3 refl = v3_madd(sf->in, sf->n, -2 * v3_dot(sf->in, sf->n));
+      double c = v3_dot(refl, ldir);
+      if (c > 0) {
+        rgb hc = metallic_tint(lc, colour, f->metallic, n_dot_l);
+        sum = rgb_add(sum, rgb_scale(hc, f->phong * pow(c, f->phong_size)));
+      }
+    }
+    if (f->specular > 0) {
+      vec3 half = v3_scale(v3_sub(ldir, sf->in), 0.5);
+      double len = v3_len(half);
+      double c = len > 0 ? v3_dot(half, sf->n) / len : 0;
+      if (c > 0) {
+        rgb hc = metallic_tint(lc, colour, f->metallic, n_dot_l);
+        sum = rgb_add(sum, rgb_scale(hc, f->specular * pow(c, 1 / f->roughness)));
+      }
+    }
+  }
+  return sum;
+}
+
+/* Reflectivity of a finish for the angle of incidence: between min (head
+ * on) and max (grazing), POV-Ray's falloff form. */
+static rgb reflectivity(const finish *f, double cos_i) {
+  if (f->refl_min.r == f->refl_max.r && f->refl_min.g == f->refl_max.g &&
+      f->refl_min.b == f->refl_max.b && !f->refl_fresnel)
+    return f->refl_max;
+  double frac = pow(fmax(0, 1 - cos_i), f->refl_falloff);
+  return rgb_add(rgb_scale(f->refl_max, frac), rgb_scale(f->refl_min, 1 - frac));
+}
+
+static rgb trace(const tracer *t, const ray *r, int level, double weight,
+                 const inside_stack *st, ray_kind kind);
+
+static int stack_find(const inside_stack *st, const void *key) {
+  for (int i = st->n - 1; i >= 0; i--)
+    if (st->key[i] == key) return i;
+  return -1;
+}
+
+static double medium_ior(const inside_stack *st) {
+  return st->n ? st->in[st->n - 1]->ior : 1.0;
+}
+
+/* The ray carried on through the surface: bent by the change of index of
+ * refraction (Heckbert's form), or reflected when the angle is past the
+ * critical one. */
+static rgb transmit(const tracer *t, const surface *sf, const object *o,
+                    int level, double weight, const inside_stack *st) {
+  const interior *in = o->interior ? o->interior : &interior_default;
+  const void *key = o->interior ? (const void *)o->interior : (const void *)o;
+  inside_stack next = *st;
+  int at = stack_find(st, key);
+  double n_from, n_to;
+  if (at >= 0) { /* leaving */
+    n_from = in->ior;
+    for (int i = at; i + 1 < next.n; i++) {
+      next.key[i] = next.key[i + 1];
+      next.in[i] = next.in[i + 1];
+    }
+    next.n--;
+    n_to = medium_ior(&next);
+  } else { /* entering */
+    n_from = medium_ior(st);
+    n_to = in->ior;
+    if (next.n < TRACE_MAX_INSIDE) {
+      next.key[next.n] = key;
+      next.in[next.n] = in;
+      next.n++;
+    }
+  }
+  double eta = n_from / n_to;
+  ray out = {sf->p, sf->in};
+  if (fabs(eta - 1) < IOR_SAME) return trace(t, &out, level, weight, &next, RAY_TRANSMITTED);
+  double c = -v3_dot(sf->in, sf->n);
+  double k = 1 + eta * eta * (c * c - 1);
+  if (k < 0) { /* total internal reflection: the ray stays inside */
+    out.d = v3_madd(sf->in, sf->n, 2 * c);
+    return trace(t, &out, level + 1, weight, st, RAY_REFLECTED);
+  }
+  out.d = v3_norm(v3_add(v3_scale(sf->in, eta), v3_scale(sf->n, eta * c - sqrt(k))));
+  return trace(t, &out, level + 1, weight, &next, RAY_REFRACTED);
+}
+
+/* The colour of the surface hit, all layers (POVRAY-PARITY.md, lighting). */
+static rgb shade(const tracer *t, const ray *r, const hit *h, int level,
+                 double weight, const inside_stack *st) {
+  const scene *s = t->s;
+  const object *o = h->obj;
+  surface sf;
+  sf.p = v3_madd(r->o, r->d, h->t);
+  sf.in = r->d;
+  sf.n = object_normal(o, sf.p, h);
+  if (v3_dot(sf.n, sf.in) > 0) sf.n = v3_neg(sf.n);
+  double cos_i = -v3_dot(sf.in, sf.n);
+
+  rgb result = rgb_grey(0);
+  rgb filter = rgb_grey(1); /* what the layers so far let through */
+  rgb refl_sum = rgb_grey(0);
+  for (const texture *l = texture_of(o); l; l = l->next) {
+    rgbft c = pigment_at(l->pigment, sf.p);
+    rgb col = rgbft_rgb(c);
+    const finish *f = l->finish;
+    double opacity = t->legacy_opacity ? 1 - (c.f * rgb_max(col) + c.t)
+                                       : 1 - c.f - c.t;
+    rgb layer = rgb_mul(col, rgb_add(rgb_mul(f->ambient, s->ambient_light),
+                                     f->emission));
+    layer = rgb_scale(layer, opacity);
+    layer = rgb_add(layer, direct_light(t, &sf, f, col, opacity));
+    result = rgb_add(result, rgb_mul(layer, filter));
+    rgb rho = reflectivity(f, cos_i);
+    refl_sum = rgb_add(refl_sum, rgb_mul(rho, filter));
+    filter = rgb_mul(filter, rgb_make(c.r * c.f + c.t, c.g * c.f + c.t,
+                                      c.b * c.f + c.t));
+    if (rgb_max(filter) < s->adc_bailout) break;
+  }
+  double refl_w = rgb_max(refl_sum);
+  if (refl_w > 0) {
+    ray rr = {sf.p, v3_madd(sf.in, sf.n, 2 * cos_i)};
+    rgb rc = trace(t, &rr, level + 1, weight * refl_w, st, RAY_REFLECTED);
+    result = rgb_add(result, rgb_mul(rc, refl_sum));
+  }
+  double trans_w = rgb_max(filter);
+  if (trans_w > s->adc_bailout) {
+    rgb tc = transmit(t, &sf, o, level, weight * trans_w, st);
+    result = rgb_add(result, rgb_mul(tc, filter));
+  }
+  return result;
+}
+
+/* Fading inside an interior over the distance d travelled in it. */
+static rgb interior_fade(const interior *in, rgb c, double d) {
+  if (in->fade_distance <= 0 || in->fade_power <= 0) return c;
+  rgb fc = in->fade_colour;
+  double k[3], base[3] = {fc.r, fc.g, fc.b};
+  for (int i = 0; i < 3; i++) {
+    if (in->fade_power >= 1000)
+      k[i] = exp(-(1 - base[i]) * d / in->fade_distance);
+    else
+      k[i] = base[i] + (1 - base[i]) / (1 + pow(d / in->fade_distance, in->fade_power));
+  }
+  return rgb_make(c.r * k[0], c.g * k[1], c.b * k[2]);
+}
+
+static rgb trace(const tracer *t, const ray *r, int level, double weight,
+                 const inside_stack *st, ray_kind kind) {
+  const scene *s = t->s;
+  if (level >= s->max_trace_level || weight < s->adc_bailout)
+    return rgb_grey(0);
+  stats_ray(kind);
+  if (stats_current && (uint64_t)level > stats_current->max_level)
+    stats_current->max_level = (uint64_t)level;
+  hit h;
+  rgb c;
+  double dist;
+  if (world_intersect(t->w, r, MIN_ISECT_DEPTH, MAX_DISTANCE, &h)) {
+    c = shade(t, r, &h, level, weight, st);
+    dist = h.t;
+  } else {
+    c = rgbft_rgb(s->background);
+    dist = INFINITY;
+  }
+  if (st->n && dist < INFINITY) c = interior_fade(st->in[st->n - 1], c, dist);
+  return c;
+}
+
+rgb trace_camera_ray(const tracer *t, const ray *r) {
+  inside_stack st;
+  st.n = 0;
+  return trace(t, r, 0, 1.0, &st, RAY_CAMERA);
+}

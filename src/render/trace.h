@@ -1,0 +1,35 @@
+/* The recursive ray tracer (Whitted 1980) with POV-Ray 3.7's lighting
+ * model: ambient, diffuse with brilliance, Phong and Blinn highlights,
+ * shadows filtered by transparent objects, reflection, and refraction
+ * with a stack of the interiors the ray is in. */
+#ifndef SCRY_RENDER_TRACE_H
+#define SCRY_RENDER_TRACE_H
+
+#include "render/world.h"
+#include "scene/colour.h"
+#include "shapes/shape.h"
+
+/* Interiors a ray can be inside at once; deeper nesting is treated as
+ * not entering (POV-Ray has the same kind of fixed limit). */
+#define TRACE_MAX_INSIDE 32
+
+/* The interiors a ray is inside, innermost last.  An entry's identity is
+ * its interior when the object has one (CSG children share their
+ * parent's), else the object itself. */
+typedef struct inside_stack {
+  const void *key[TRACE_MAX_INSIDE];
+  const interior *in[TRACE_MAX_INSIDE];
+  int n;
+} inside_stack;
+
+typedef struct tracer {
+  const world *w;
+  const scene *s;
+  bool legacy_opacity; /* scenes below version 3.7 */
+} tracer;
+
+void tracer_init(tracer *t, const world *w);
+/* The colour seen along a camera ray. */
+rgb trace_camera_ray(const tracer *t, const ray *r);
+
+#endif

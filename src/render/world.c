@@ -1,0 +1,85 @@
+#include "render/world.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "util/arena.h"
+
+typedef struct flat {
+  const object **objs;
+  bbox *boxes;
+  uint32_t n, cap;
+  const object **inf;
+  uint32_t n_inf, cap_inf;
+} flat;
+
+static void add_bounded(flat *f, const object *o, bbox b) {
+  if (f->n == f->cap) {
+    f->cap = f->cap ? f->cap * 2 : 256;
+    f->objs = xrealloc(f->objs, f->cap * sizeof *f->objs);
+    f->boxes = xrealloc(f->boxes, f->cap * sizeof *f->boxes);
+  }
+  f->objs[f->n] = o;
+  f->boxes[f->n] = b;
+  f->n++;
+}
+
+static void add_unbounded(flat *f, const object *o) {
+  if (f->n_inf == f->cap_inf) {
+    f->cap_inf = f->cap_inf ? f->cap_inf * 2 : 16;
+    f->inf = xrealloc(f->inf, f->cap_inf * sizeof *f->inf);
+  }
+  f->inf[f->n_inf++] = o;
+}
+
+/* A plain union is only a group: its children go into the hierarchy one
+ * by one (POV-Ray's split_union, on by default). */
+static void flatten(flat *f, const object *o) {
+  if (o->ops == &union_ops) {
+    for (uint32_t i = 0; i < o->n_kids; i++) flatten(f, o->kids[i]);
+    return;
+  }
+  if (!o->ops) return; /* a light source */
+  bbox b;
+  if (object_bounds(o, &b))
+    add_bounded(f, o, b);
+  else
+    add_unbounded(f, o);
+}
+
+void world_build(world *w, const scene *s) {
+  memset(w, 0, sizeof *w);
+  w->scene = s;
+  flat f;
+  memset(&f, 0, sizeof f);
+  for (size_t i = 0; i < s->n_objects; i++) flatten(&f, s->objects[i]);
+  bvh_build(&w->tree, f.objs, f.boxes, f.n);
+  w->unbounded = f.inf;
+  w->n_unbounded = f.n_inf;
+  w->n_objects = f.n + f.n_inf;
+  w->lights = (const light *const *)s->lights;
+  w->n_lights = (uint32_t)s->n_lights;
+  free(f.objs);
+  free(f.boxes);
+}
+
+void world_free(world *w) {
+  bvh_free(&w->tree);
+  free(w->unbounded);
+  memset(w, 0, sizeof *w);
+}
+
+bool world_intersect(const world *w, const ray *r, double tmin, double tmax,
+                     hit *h) {
+  bool found = bvh_intersect(&w->tree, r, tmin, tmax, h);
+  if (found) tmax = h->t;
+  for (uint32_t i = 0; i < w->n_unbounded; i++) {
+    hit tmp;
+    if (object_intersect(w->unbounded[i], r, tmin, tmax, &tmp)) {
+      *h = tmp;
+      tmax = tmp.t;
+      found = true;
+    }
+  }
+  return found;
+}

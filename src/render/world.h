@@ -1,0 +1,28 @@
+/* The prepared scene the tracer works on: the objects flattened out of
+ * plain unions (as POV-Ray splits unions for bounding), the bounded ones in
+ * a bounding hierarchy and the unbounded ones beside it, and the lights. */
+#ifndef SCRY_RENDER_WORLD_H
+#define SCRY_RENDER_WORLD_H
+
+#include "accel/bvh.h"
+#include "scene/scene.h"
+#include "shapes/shape.h"
+
+typedef struct world {
+  const scene *scene;
+  bvh tree;
+  const object **unbounded;
+  uint32_t n_unbounded;
+  uint32_t n_objects; /* primitives after flattening */
+  const light *const *lights;
+  uint32_t n_lights;
+} world;
+
+void world_build(world *w, const scene *s);
+void world_free(world *w);
+
+/* Nearest hit with tmin < t < tmax over everything in the scene. */
+bool world_intersect(const world *w, const ray *r, double tmin, double tmax,
+                     hit *h);
+
+#endif

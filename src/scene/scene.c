@@ -1,0 +1,84 @@
+#include "scene/scene.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* POV-Ray 3.7's defaults (POVRAY-PARITY.md, "Defaults"). */
+const finish finish_default = {
+    .ambient = {0.1, 0.1, 0.1},
+    .emission = {0, 0, 0},
+    .diffuse = 0.6,
+    .brilliance = 1,
+    .phong = 0,
+    .phong_size = 40,
+    .specular = 0,
+    .roughness = 0.05,
+    .metallic = 0,
+    .refl_min = {0, 0, 0},
+    .refl_max = {0, 0, 0},
+    .refl_falloff = 1,
+    .refl_exponent = 1,
+    .refl_metallic = 0,
+    .refl_fresnel = false,
+    .conserve_energy = false,
+};
+
+const pigment pigment_default = {PIGMENT_SOLID, {0, 0, 0, 0, 0}};
+
+const interior interior_default = {
+    .ior = 1, .fade_distance = 0, .fade_power = 0, .fade_colour = {0, 0, 0}};
+
+void camera_default(camera *c) {
+  c->kind = CAMERA_PERSPECTIVE;
+  c->location = v3(0, 0, 0);
+  c->direction = v3(0, 0, 1);
+  c->up = v3(0, 1, 0);
+  c->right = v3(1.33, 0, 0);
+  c->sky = v3(0, 1, 0);
+}
+
+void scene_init(scene *s) {
+  memset(s, 0, sizeof *s);
+  camera_default(&s->cam);
+  s->max_trace_level = SCENE_MAX_TRACE_LEVEL;
+  s->adc_bailout = SCENE_ADC_BAILOUT;
+  s->ambient_light = rgb_grey(1);
+}
+
+void scene_free(scene *s) {
+  arena_free(&s->mem);
+  free(s->objects);
+  free(s->lights);
+  s->objects = NULL;
+  s->lights = NULL;
+}
+
+static void add_light(scene *s, light *l) {
+  if (s->n_lights == s->cap_lights) {
+    s->cap_lights = s->cap_lights ? s->cap_lights * 2 : 8;
+    s->lights = xrealloc(s->lights, s->cap_lights * sizeof *s->lights);
+  }
+  s->lights[s->n_lights++] = l;
+}
+
+/* POV-Ray gives a CSG's texture and interior to the children that have
+ * none of their own, once the top-level object is complete. */
+static void push_down(scene *s, object *o) {
+  if (o->light) add_light(s, o->light);
+  for (uint32_t i = 0; i < o->n_kids; i++) {
+    object *k = o->kids[i];
+    if (!k->tex) k->tex = o->tex;
+    if (!k->interior) k->interior = o->interior;
+    if (o->flags & OBJ_NO_SHADOW) k->flags |= OBJ_NO_SHADOW;
+    push_down(s, k);
+  }
+}
+
+void scene_add_object(scene *s, object *o) {
+  push_down(s, o);
+  if (s->n_objects == s->cap_objects) {
+    s->cap_objects = s->cap_objects ? s->cap_objects * 2 : 64;
+    s->objects = xrealloc(s->objects, s->cap_objects * sizeof *s->objects);
+  }
+  s->objects[s->n_objects++] = o;
+}

@@ -1,0 +1,90 @@
+/* The shape interface.  Every shape kind is a const table of functions;
+ * the rest of the renderer sees only this table.  Shapes work in object
+ * space: the object carries the ray in by its inverse transform and the
+ * normal out by the inverse transpose (object.c), so a shape never sees a
+ * transform.
+ *
+ * The direction of a ray given to a shape is not of unit length (it is
+ * the world direction carried into object space); distances t are
+ * therefore world distances, the same for every object. */
+#ifndef SCRY_SHAPES_SHAPE_H
+#define SCRY_SHAPES_SHAPE_H
+
+#include <stdbool.h>
+
+#include "math/bbox.h"
+#include "math/vec.h"
+#include "scene/scene.h"
+
+typedef struct ray {
+  vec3 o, d;
+} ray;
+
+typedef struct hit {
+  double t;
+  const object *obj; /* the primitive hit */
+  int part;          /* shape-specific: box face, ... */
+} hit;
+
+/* Shape kinds, in the order of the statistics table. */
+#define SHAPE_KINDS(X)                                                        \
+  X(SPHERE, "Sphere")                                                         \
+  X(PLANE, "Plane")                                                           \
+  X(BOX, "Box")                                                               \
+  X(UNION, "CSG Union")
+
+typedef enum shape_kind {
+#define SHAPE_ENUM(id, name) SHAPE_##id,
+  SHAPE_KINDS(SHAPE_ENUM)
+#undef SHAPE_ENUM
+      SHAPE_KIND_COUNT
+} shape_kind;
+
+extern const char *const shape_kind_names[SHAPE_KIND_COUNT];
+
+typedef struct shape_ops {
+  shape_kind kind;
+  /* Nearest hit with tmin < t < tmax; fills h->t and h->part (and h->obj
+   * for CSG nodes, which report the child hit). */
+  bool (*intersect)(const object *o, const ray *r, double tmin, double tmax,
+                    hit *h);
+  /* Is p (object space) inside the solid? */
+  bool (*inside)(const object *o, vec3 p);
+  /* Outward normal at p (object space), not necessarily of unit length. */
+  vec3 (*normal)(const object *o, vec3 p, const hit *h);
+  /* Object-space bounds; false for an unbounded shape. */
+  bool (*bounds)(const object *o, bbox *b);
+  /* Folds t into the shape's own parameters when that is exact (a sphere
+   * takes translations and uniform scales); false if it cannot. */
+  bool (*absorb)(object *o, const xform *t);
+  /* A copy of the shape data (for object { Id } copies). */
+  void *(*copy)(arena *a, const void *shape);
+} shape_ops;
+
+extern const shape_ops sphere_ops, plane_ops, box_ops, union_ops;
+
+/* Constructors: the evaluator's builders call these. */
+object *sphere_new(arena *a, vec3 centre, double radius);
+object *plane_new(arena *a, vec3 normal, double distance);
+object *box_new(arena *a, vec3 c1, vec3 c2);
+/* A CSG node; kids are added with csg_add (builders only). */
+object *csg_new(arena *a, const shape_ops *ops);
+void csg_add(arena *a, object *csg, object *kid);
+object *object_new(arena *a, const shape_ops *ops, void *shape);
+/* Deep copy of an object tree (shapes are shared when immutable). */
+object *object_copy(arena *a, const object *o);
+/* Applies t to the object, its children, its textures and its light. */
+void object_transform(arena *a, object *o, const xform *t);
+
+/* World-space operations (object.c). */
+bool object_intersect(const object *o, const ray *r, double tmin, double tmax,
+                      hit *h);
+vec3 object_normal(const object *o, vec3 p, const hit *h);
+bool object_inside(const object *o, vec3 p);
+/* World bounds; false for unbounded objects. */
+bool object_bounds(const object *o, bbox *b);
+
+/* Per-thread intersection test counters by shape kind (render/stats). */
+void shape_count_test(shape_kind k, bool hit);
+
+#endif

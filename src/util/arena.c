@@ -1,0 +1,102 @@
+#include "util/arena.h"
+
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Blocks are at least this big; larger requests get a block of their
+ * own. */
+#define ARENA_BLOCK_BYTES (256u * 1024u)
+#define ARENA_ALIGN 16u
+
+struct arena_block {
+  arena_block *prev;
+  size_t size, used;
+  _Alignas(16) unsigned char data[];
+};
+
+static void out_of_memory(size_t n) {
+  fprintf(stderr, "scry: error: out of memory (asked for %zu bytes)\n", n);
+  exit(1);
+}
+
+void *xmalloc(size_t n) {
+  void *p = malloc(n ? n : 1);
+  if (!p) out_of_memory(n);
+  return p;
+}
+
+void *xcalloc(size_t n, size_t size) {
+  void *p = calloc(n ? n : 1, size ? size : 1);
+  if (!p) out_of_memory(n * size);
+  return p;
+}
+
+void *xrealloc(void *p, size_t n) {
+  p = realloc(p, n ? n : 1);
+  if (!p) out_of_memory(n);
+  return p;
+}
+
+char *xstrdup(const char *s) {
+  size_t n = strlen(s) + 1;
+  return memcpy(xmalloc(n), s, n);
+}
+
+void *arena_alloc(arena *a, size_t size) {
+  size = (size + ARENA_ALIGN - 1) & ~(size_t)(ARENA_ALIGN - 1);
+  arena_block *b = a->head;
+  if (!b || b->size - b->used < size) {
+    size_t bs = size > ARENA_BLOCK_BYTES ? size : ARENA_BLOCK_BYTES;
+    b = malloc(sizeof *b + bs);
+    if (!b) out_of_memory(bs);
+    b->prev = a->head;
+    b->size = bs;
+    b->used = 0;
+    a->head = b;
+  }
+  void *p = b->data + b->used;
+  b->used += size;
+  a->total += size;
+  return p;
+}
+
+void *arena_zalloc(arena *a, size_t size) {
+  return memset(arena_alloc(a, size), 0, size);
+}
+
+void *arena_dup(arena *a, const void *p, size_t size) {
+  return memcpy(arena_alloc(a, size), p, size);
+}
+
+char *arena_strndup(arena *a, const char *s, size_t n) {
+  char *d = arena_alloc(a, n + 1);
+  memcpy(d, s, n);
+  d[n] = '\0';
+  return d;
+}
+
+arena_mark arena_save(const arena *a) {
+  arena_mark m = {a->head, a->head ? a->head->used : 0};
+  return m;
+}
+
+void arena_release(arena *a, arena_mark m) {
+  while (a->head && a->head != m.block) {
+    arena_block *prev = a->head->prev;
+    a->total -= a->head->used;
+    free(a->head);
+    a->head = prev;
+  }
+  if (a->head) {
+    a->total -= a->head->used - m.used;
+    a->head->used = m.used;
+  }
+}
+
+void arena_free(arena *a) {
+  arena_mark none = {NULL, 0};
+  arena_release(a, none);
+  a->total = 0;
+}

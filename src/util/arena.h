@@ -1,0 +1,41 @@
+/* Bump allocation in large blocks.  Everything a parse creates lives in
+ * one of two arenas: the scene arena (values, scene entities; freed when
+ * the program ends) and the statement arena (AST nodes; released back to
+ * a mark after each statement is evaluated). */
+#ifndef SCRY_UTIL_ARENA_H
+#define SCRY_UTIL_ARENA_H
+
+#include <stddef.h>
+
+typedef struct arena_block arena_block;
+
+typedef struct arena {
+  arena_block *head;
+  size_t total; /* bytes handed out, for statistics */
+} arena;
+
+typedef struct arena_mark {
+  arena_block *block;
+  size_t used;
+} arena_mark;
+
+void *arena_alloc(arena *a, size_t size);
+void *arena_zalloc(arena *a, size_t size);
+void *arena_dup(arena *a, const void *p, size_t size);
+char *arena_strndup(arena *a, const char *s, size_t n);
+arena_mark arena_save(const arena *a);
+/* Frees everything allocated since m. */
+void arena_release(arena *a, arena_mark m);
+void arena_free(arena *a);
+
+#define ARENA_NEW(a, type) ((type *)arena_zalloc((a), sizeof(type)))
+#define ARENA_ARRAY(a, type, n) ((type *)arena_zalloc((a), sizeof(type) * (n)))
+
+/* malloc and friends that end the program with a message when memory
+ * runs out: there is no useful recovery from that in a renderer. */
+void *xmalloc(size_t n);
+void *xcalloc(size_t n, size_t size);
+void *xrealloc(void *p, size_t n);
+char *xstrdup(const char *s);
+
+#endif
