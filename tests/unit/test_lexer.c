@@ -1,0 +1,150 @@
+/* Unit tests: the lexer's tokens, their positions, and its errors. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "lang/diag.h"
+#include "lang/lex.h"
+#include "lang/srcfile.h"
+#include "parser.h"
+
+/* Messages go to a memory stream so that tests can read them. */
+static char *msgs;
+static size_t msgs_len;
+static FILE *msg_stream;
+
+static int setup(void **state) {
+  (void)state;
+  diag_reset();
+  msg_stream = open_memstream(&msgs, &msgs_len);
+  diag_set_stream(msg_stream);
+  return 0;
+}
+
+static int teardown(void **state) {
+  (void)state;
+  diag_set_stream(NULL);
+  fclose(msg_stream);
+  free(msgs);
+  msgs = NULL;
+  return 0;
+}
+
+static const char *messages(void) {
+  fflush(msg_stream);
+  return msgs ? msgs : "";
+}
+
+static void expect_kinds(srcfile *f, const int *kinds, int n) {
+  assert_int_equal(f->n_tok, n + 1);
+  for (int i = 0; i < n; i++)
+    if (f->kind[i] != kinds[i])
+      fail_msg("token %d: kind %d (%s), expected %d (%s)", i, f->kind[i],
+               lex_token_name(f->kind[i]), kinds[i], lex_token_name(kinds[i]));
+  assert_int_equal(f->kind[n], 0);
+}
+
+static void keywords_and_punctuation(void **state) {
+  (void)state;
+  srcfile *f = srcfile_from_string("t.pov", "sphere { <0, 1.5e2>, .5 } // done\n");
+  const int want[] = {K_SPHERE, '{', '<', NUMBER, ',', NUMBER, '>', ',', NUMBER, '}'};
+  expect_kinds(f, want, 10);
+  assert_true(f->lexed_ok);
+  assert_int_equal(f->pos[3], 10); /* "0" */
+  assert_true(lex_number(f->text + f->pos[5], NULL) == 150);
+  assert_true(lex_number(f->text + f->pos[8], NULL) == 0.5);
+}
+
+static void british_spelling_and_identifiers(void **state) {
+  (void)state;
+  srcfile *f = srcfile_from_string("t.pov", "colour color Colour fade_colour My_Thing2");
+  const int want[] = {K_COLOR, K_COLOR, IDENT, K_FADE_COLOR, IDENT};
+  expect_kinds(f, want, 5);
+}
+
+static void directives_and_operators(void **state) {
+  (void)state;
+  srcfile *f = srcfile_from_string("t.pov", "#declare A=1; # if (A<=2 & A!=3) #end");
+  const int want[] = {D_DECLARE, IDENT, '=', NUMBER, ';', D_IF, '(', IDENT, LE,
+                      NUMBER, '&', IDENT, NE, NUMBER, ')', D_END};
+  expect_kinds(f, want, 16);
+}
+
+/* POV-Ray's block comments nest. */
+static void nested_comments(void **state) {
+  (void)state;
+  srcfile *f = srcfile_from_string("t.pov", "a /* x /* y */ still comment */ b");
+  const int want[] = {IDENT, IDENT};
+  expect_kinds(f, want, 2);
+  assert_int_equal(f->pos[1], 32);
+}
+
+static void numbers_decode_exactly(void **state) {
+  (void)state;
+  const char *cases[] = {"0.1", "3.14159265358979323846", "1e-300", "12345678901234567890",
+                         "7.", ".25e1", "1e400"};
+  for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
+    size_t len;
+    double v = lex_number(cases[i], &len);
+    assert_true(v == strtod(cases[i], NULL));
+    assert_int_equal(len, strlen(cases[i]));
+  }
+}
+
+static void strings_decode(void **state) {
+  (void)state;
+  char out[64];
+  size_t lit, bad;
+  long n = lex_string("\"a\\tb\\\"c\\\\\"", out, &lit, &bad);
+  assert_int_equal(n, 6);
+  assert_string_equal(out, "a\tb\"c\\");
+  assert_int_equal(lit, 11);
+  assert_int_equal(lex_string("\"x\\qy\"", out, &lit, &bad), -1);
+  assert_int_equal(bad, 2);
+}
+
+static void lexical_errors(void **state) {
+  (void)state;
+  srcfile *f = srcfile_from_string("bad.pov", "sphere {\n  /* never closed\n");
+  assert_false(f->lexed_ok);
+  assert_string_equal(messages(),
+                      "bad.pov:2:3: error: unterminated /* comment\n"
+                      "   /* never closed\n"
+                      "   ^\n");
+}
+
+static void stray_characters(void **state) {
+  (void)state;
+  srcfile *f = srcfile_from_string("bad.pov", "box { 0, 1 } @ \"open\n#frobnicate");
+  assert_false(f->lexed_ok);
+  assert_string_equal(messages(),
+                      "bad.pov:1:14: error: stray character '@'\n"
+                      " box { 0, 1 } @ \"open\n"
+                      "              ^\n"
+                      "bad.pov:1:16: error: string not closed before the end of the line\n"
+                      " box { 0, 1 } @ \"open\n"
+                      "                ^\n"
+                      "bad.pov:2:1: error: unknown directive '#frobnicate'\n"
+                      " #frobnicate\n"
+                      " ^\n");
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test_setup_teardown(keywords_and_punctuation, setup, teardown),
+      cmocka_unit_test_setup_teardown(british_spelling_and_identifiers, setup, teardown),
+      cmocka_unit_test_setup_teardown(directives_and_operators, setup, teardown),
+      cmocka_unit_test_setup_teardown(nested_comments, setup, teardown),
+      cmocka_unit_test_setup_teardown(numbers_decode_exactly, setup, teardown),
+      cmocka_unit_test_setup_teardown(strings_decode, setup, teardown),
+      cmocka_unit_test_setup_teardown(lexical_errors, setup, teardown),
+      cmocka_unit_test_setup_teardown(stray_characters, setup, teardown),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
