@@ -19,6 +19,10 @@
 #include "lang/srcfile.h"
 #include "parser.h"
 
+/* Lexing stops reporting after this many errors in one file: a binary
+ * file given as a scene would otherwise print one message per byte. */
+#define LEX_MAX_ERRORS 10
+
 struct lex_state {
   srcfile *file;
   const char *base;
@@ -26,6 +30,12 @@ struct lex_state {
   int comment_depth;
   uint32_t comment_start;
   bool ok;
+  /* Errors are printed after the scan: while it runs, flex keeps a NUL
+   * after the current token in the text, which would cut the source line
+   * shown under a message. */
+  int n_errors;
+  uint32_t error_off[LEX_MAX_ERRORS];
+  char error_msg[LEX_MAX_ERRORS][96];
 };
 
 #define OFF() ((uint32_t)(yytext - yyextra->base))
@@ -86,10 +96,6 @@ ID      [A-Za-z_][A-Za-z0-9_]*
 
 %%
 
-/* Lexing stops reporting after this many errors in one file: a binary
- * file given as a scene would otherwise print one message per byte. */
-#define LEX_MAX_ERRORS 10
-
 static void emit(struct lex_state *s, int kind, uint32_t off) {
   srcfile *f = s->file;
   if (f->n_tok == s->cap) {
@@ -103,12 +109,12 @@ static void emit(struct lex_state *s, int kind, uint32_t off) {
   f->n_tok++;
 }
 
-static int lex_errors;
-
 static void lex_error(struct lex_state *s, uint32_t off, const char *msg) {
   s->ok = false;
-  if (++lex_errors <= LEX_MAX_ERRORS)
-    diag_error(((srcloc){s->file->id, off}), "%s", msg);
+  if (s->n_errors == LEX_MAX_ERRORS) return;
+  s->error_off[s->n_errors] = off;
+  snprintf(s->error_msg[s->n_errors], sizeof s->error_msg[0], "%s", msg);
+  s->n_errors++;
 }
 
 static void word(struct lex_state *s, const char *text, size_t len,
@@ -135,8 +141,11 @@ static void directive(struct lex_state *s, const char *text, size_t len,
 
 bool lex_file(srcfile *f) {
   yyscan_t scanner;
-  struct lex_state st = {f, f->text, 0, 0, 0, true};
-  lex_errors = 0;
+  struct lex_state st;
+  memset(&st, 0, sizeof st);
+  st.file = f;
+  st.base = f->text;
+  st.ok = true;
   if (lexer_lex_init_extra(&st, &scanner)) abort();
   /* The text was allocated with two trailing NULs, as flex requires. */
   YY_BUFFER_STATE buf = lexer__scan_buffer(f->text, f->len + 2, scanner);
@@ -145,6 +154,8 @@ bool lex_file(srcfile *f) {
   lexer__delete_buffer(buf, scanner);
   lexer_lex_destroy(scanner);
   emit(&st, 0, f->len);
+  for (int i = 0; i < st.n_errors; i++)
+    diag_error(((srcloc){f->id, st.error_off[i]}), "%s", st.error_msg[i]);
   if (st.cap > f->n_tok) {
     f->kind = realloc(f->kind, f->n_tok * sizeof *f->kind);
     f->pos = realloc(f->pos, f->n_tok * sizeof *f->pos);

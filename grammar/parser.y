@@ -918,22 +918,27 @@ static const char *symbol_text(yysymbol_kind_t sym) {
   return buf;
 }
 
+/* Expected tokens are listed when there are few; where an expression
+ * may start (dozens of tokens) the message says "an expression". */
 static int yyreport_syntax_error(const yypcontext_t *ctx, struct lang *L) {
   if (L->aborted) return 0;
   L->aborted = true;
   yysymbol_kind_t bad = yypcontext_token(ctx);
   const srcloc *at = yypcontext_location(ctx);
-  yysymbol_kind_t expected[MAX_EXPECTED + 1];
-  int n = yypcontext_expected_tokens(ctx, expected, MAX_EXPECTED + 1);
-  char msg[640];
-  int len = 0;
   if (bad == YYSYMBOL_IDENT) {
     eval_undeclared(L, *at);
     return 0;
   }
-  len += snprintf(msg + len, sizeof msg - (size_t)len, "unexpected %s",
-                  bad == YYSYMBOL_YYEMPTY ? "token" : symbol_text(bad));
-  if (n > 0 && n <= MAX_EXPECTED) {
+  yysymbol_kind_t expected[YYNTOKENS];
+  int n = yypcontext_expected_tokens(ctx, expected, YYNTOKENS);
+  bool expr = false;
+  for (int i = 0; i < n; i++) expr |= expected[i] == YYSYMBOL_NUMBER;
+  char msg[640];
+  int len = snprintf(msg, sizeof msg, "unexpected %s",
+                     bad == YYSYMBOL_YYEMPTY ? "token" : symbol_text(bad));
+  if (expr) {
+    len += snprintf(msg + len, sizeof msg - (size_t)len, "; expected an expression");
+  } else if (n > 0 && n <= MAX_EXPECTED) {
     len += snprintf(msg + len, sizeof msg - (size_t)len, "; expected ");
     for (int i = 0; i < n && len < (int)sizeof msg - 64; i++) {
       const char *sep = i == 0 ? "" : i == n - 1 ? " or " : ", ";

@@ -651,7 +651,9 @@ void eval_undeclared(lang *L, srcloc at) {
     memcpy(name, f->text + at.off, n);
     name[n] = '\0';
   }
-  nearest best = {name, NULL, (strlen(name) + 2) / 3 + 1};
+  /* a suggestion must be closer than a third of the name's length, so
+   * that short names are not "corrected" into unrelated ones */
+  nearest best = {name, NULL, (strlen(name) + 1) / 3 + 1};
   sym_each_bound(consider, &best);
   if (best.best)
     diag_error(at, "undeclared identifier '%s'; did you mean '%s'?", name,
