@@ -50,24 +50,68 @@ static rgb surface_filter(const texture *tex, vec3 p) {
   return f;
 }
 
-/* The light that reaches p from l along dir (unit) over dist: objects in
- * between block it, transparent ones filter it (without bending it). */
-static rgb shadow_filter(const tracer *t, vec3 p, vec3 dir, double dist) {
+static int stack_find(const inside_stack *st, const void *key) {
+  for (int i = st->n - 1; i >= 0; i--)
+    if (st->key[i] == key) return i;
+  return -1;
+}
+
+static void stack_remove(inside_stack *st, int at) {
+  for (int i = at; i + 1 < st->n; i++) {
+    st->key[i] = st->key[i + 1];
+    st->in[i] = st->in[i + 1];
+  }
+  st->n--;
+}
+
+static bool stack_push(inside_stack *st, const void *key, const interior *in) {
+  if (st->n >= TRACE_MAX_INSIDE) return false;
+  st->key[st->n] = key;
+  st->in[st->n] = in;
+  st->n++;
+  return true;
+}
+
+/* The identity and the interior of an object for the inside stack. */
+static const void *interior_key(const object *o) {
+  return o->interior ? (const void *)o->interior : (const void *)o;
+}
+static const interior *interior_of(const object *o) {
+  return o->interior ? o->interior : &interior_default;
+}
+
+static rgb interior_fade(const interior *in, rgb c, double d);
+
+/* The light that reaches p from a light in direction dir (unit) at
+ * distance dist.  Objects in between block it; transparent ones filter it
+ * at each surface, without bending it, and a fading interior dims it by
+ * the length of the path through it.  The shadow ray starts in the
+ * interiors st of the ray that reached p. */
+static rgb shadow_filter(const tracer *t, vec3 p, vec3 dir, double dist,
+                         const inside_stack *st) {
   rgb light = rgb_grey(1);
   ray r = {p, dir};
+  inside_stack in = *st;
+  double entered[TRACE_MAX_INSIDE] = {0};
   double tmin = SHADOW_TOLERANCE, tmax = dist - SHADOW_TOLERANCE;
   while (tmin < tmax) {
     hit h;
     stats_ray(RAY_SHADOW);
     if (!world_intersect(t->w, &r, tmin, tmax, &h)) break;
-    if (h.obj->flags & OBJ_NO_SHADOW) {
-      tmin = h.t + SHADOW_STEP;
-      continue;
-    }
-    vec3 q = v3_madd(p, dir, h.t);
-    light = rgb_mul(light, surface_filter(texture_of(h.obj), q));
-    if (rgb_max(light) <= 0) return rgb_grey(0);
     tmin = h.t + SHADOW_STEP;
+    const object *o = h.obj;
+    if (o->flags & OBJ_NO_SHADOW) continue;
+    vec3 q = v3_madd(p, dir, h.t);
+    light = rgb_mul(light, surface_filter(texture_of(o), q));
+    if (rgb_max(light) <= 0) return rgb_grey(0);
+    int at = stack_find(&in, interior_key(o));
+    if (at >= 0) {
+      light = interior_fade(in.in[at], light, h.t - entered[at]);
+      for (int i = at; i + 1 < in.n; i++) entered[i] = entered[i + 1];
+      stack_remove(&in, at);
+    } else if (stack_push(&in, interior_key(o), interior_of(o))) {
+      entered[in.n - 1] = h.t;
+    }
   }
   return light;
 }
@@ -97,7 +141,7 @@ typedef struct surface {
 
 /* Diffuse and highlights of one layer from all lights. */
 static rgb direct_light(const tracer *t, const surface *sf, const finish *f,
-                        rgb colour, double opacity) {
+                        rgb colour, double opacity, const inside_stack *st) {
   rgb sum = rgb_grey(0);
   for (uint32_t i = 0; i < t->w->n_lights; i++) {
     const light *l = t->w->lights[i];
@@ -109,7 +153,7 @@ static rgb direct_light(const tracer *t, const surface *sf, const finish *f,
     if (n_dot_l < NO_LIGHT) continue;
     rgb lc = rgb_scale(l->colour, light_fade(l, dist));
     if (!l->shadowless) {
-      lc = rgb_mul(lc, shadow_filter(t, sf->p, ldir, dist));
+      lc = rgb_mul(lc, shadow_filter(t, sf->p, ldir, dist, st));
       if (rgb_max(lc) <= 0) continue;
     }
     if (f->diffuse != 0) {
@@ -151,49 +195,38 @@ static rgb reflectivity(const finish *f, double cos_i) {
 static rgb trace(const tracer *t, const ray *r, int level, double weight,
                  const inside_stack *st, ray_kind kind);
 
-static int stack_find(const inside_stack *st, const void *key) {
-  for (int i = st->n - 1; i >= 0; i--)
-    if (st->key[i] == key) return i;
-  return -1;
-}
-
 static double medium_ior(const inside_stack *st) {
   return st->n ? st->in[st->n - 1]->ior : 1.0;
 }
 
 /* The ray carried on through the surface: bent by the change of index of
  * refraction (Heckbert's form), or reflected when the angle is past the
- * critical one. */
+ * critical one.  *tir tells the caller which: POV-Ray adds the totally
+ * reflected light without the surface's filter colour. */
 static rgb transmit(const tracer *t, const surface *sf, const object *o,
-                    int level, double weight, const inside_stack *st) {
-  const interior *in = o->interior ? o->interior : &interior_default;
-  const void *key = o->interior ? (const void *)o->interior : (const void *)o;
+                    int level, double weight, const inside_stack *st,
+                    bool *tir) {
+  const interior *in = interior_of(o);
   inside_stack next = *st;
-  int at = stack_find(st, key);
+  int at = stack_find(st, interior_key(o));
   double n_from, n_to;
   if (at >= 0) { /* leaving */
     n_from = in->ior;
-    for (int i = at; i + 1 < next.n; i++) {
-      next.key[i] = next.key[i + 1];
-      next.in[i] = next.in[i + 1];
-    }
-    next.n--;
+    stack_remove(&next, at);
     n_to = medium_ior(&next);
   } else { /* entering */
     n_from = medium_ior(st);
     n_to = in->ior;
-    if (next.n < TRACE_MAX_INSIDE) {
-      next.key[next.n] = key;
-      next.in[next.n] = in;
-      next.n++;
-    }
+    stack_push(&next, interior_key(o), in);
   }
   double eta = n_from / n_to;
   ray out = {sf->p, sf->in};
+  *tir = false;
   if (fabs(eta - 1) < IOR_SAME) return trace(t, &out, level, weight, &next, RAY_TRANSMITTED);
   double c = -v3_dot(sf->in, sf->n);
   double k = 1 + eta * eta * (c * c - 1);
   if (k < 0) { /* total internal reflection: the ray stays inside */
+    *tir = true;
     out.d = v3_madd(sf->in, sf->n, 2 * c);
     return trace(t, &out, level + 1, weight, st, RAY_REFLECTED);
   }
@@ -225,7 +258,7 @@ static rgb shade(const tracer *t, const ray *r, const hit *h, int level,
     rgb layer = rgb_mul(col, rgb_add(rgb_mul(f->ambient, s->ambient_light),
                                      f->emission));
     layer = rgb_scale(layer, opacity);
-    layer = rgb_add(layer, direct_light(t, &sf, f, col, opacity));
+    layer = rgb_add(layer, direct_light(t, &sf, f, col, opacity, st));
     result = rgb_add(result, rgb_mul(layer, filter));
     rgb rho = reflectivity(f, cos_i);
     refl_sum = rgb_add(refl_sum, rgb_mul(rho, filter));
@@ -241,8 +274,9 @@ static rgb shade(const tracer *t, const ray *r, const hit *h, int level,
   }
   double trans_w = rgb_max(filter);
   if (trans_w > s->adc_bailout) {
-    rgb tc = transmit(t, &sf, o, level, weight * trans_w, st);
-    result = rgb_add(result, rgb_mul(tc, filter));
+    bool tir;
+    rgb tc = transmit(t, &sf, o, level, weight * trans_w, st, &tir);
+    result = rgb_add(result, tir ? tc : rgb_mul(tc, filter));
   }
   return result;
 }
