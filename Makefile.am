@@ -28,6 +28,7 @@ grammar/lexer.c: $(srcdir)/grammar/lexer.l grammar/parser.h
 
 ## ---- The library and the program -------------------------------------
 
+ARFLAGS = cr
 noinst_LIBRARIES = libgrammar.a libscry.a
 
 # Generated code, compiled without the warnings it was not written for.
@@ -109,7 +110,7 @@ AM_TESTS_ENVIRONMENT = \
 	SCRY_INCLUDE_DIR=$(abs_top_srcdir)/include-scenes; export SCRY SCRY_COMPARE \
 	SCRY_TEST_OUT SCRY_SRCDIR SCRY_INCLUDE_DIR;
 
-EXTRA_DIST += tests/lang.tap tests/scenes.tap tests/regen-refs \
+EXTRA_DIST += tests/lang.tap tests/scenes.tap tests/regen-refs tests/lang-vs-povray \
 	tests/lang tests/scenes tests/ref bench README.md .clang-format
 
 # an in-tree build leaves test logs beside the cases

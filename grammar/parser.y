@@ -929,6 +929,17 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct lang *L) {
     eval_undeclared(L, *at);
     return 0;
   }
+  const nested_parse *np = &L->parses[L->nesting];
+  if (np->suspect) {
+    diag_error(np->suspect_at, "expected ';' before this directive: POV-Ray "
+               "needs ';' after a float, vector or color declaration");
+    return 0;
+  }
+  if (bad == YYSYMBOL_YYEOF && L->n_open_braces) {
+    diag_error(L->open_braces[L->n_open_braces - 1],
+               "this '{' has no matching '}' (the file ends first)");
+    return 0;
+  }
   yysymbol_kind_t expected[YYNTOKENS];
   int n = yypcontext_expected_tokens(ctx, expected, YYNTOKENS);
   bool expr = false;

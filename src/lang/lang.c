@@ -27,6 +27,10 @@ bool lang_parse_nested(lang *L, int start, value *result, int *term) {
     return false;
   }
   L->nesting++;
+  nested_parse *np = &L->parses[L->nesting];
+  np->start = start;
+  np->frame = L->src.n_frames - 1;
+  np->suspect = false;
   arena_mark mark = arena_save(&L->ast_mem);
   L->start_token = start;
   L->result.kind = VAL_NONE;
@@ -83,12 +87,14 @@ static void run(parse_job *job) {
   source_push_file(&L, job->f, SRCLOC_NONE, false);
   L.ast_base = arena_save(&L.ast_mem);
   L.start_token = START_SCENE;
+  L.parses[0].start = START_SCENE;
   parser_run(&L);
   eval_finish_scene(&L);
   source_free(&L);
   symtab_reset();
   expr_random_reset();
   arena_free(&L.ast_mem);
+  free(L.open_braces);
   free(dir);
   job->ok = diag_error_count() == 0;
 }

@@ -36,6 +36,20 @@ typedef struct lang_options {
 
 #define LANG_LOOP_LIMIT_DEFAULT 10000000L
 
+/* Limits that end with an error instead of exhausting the stack. */
+#define LANG_MAX_NESTED_PARSES 2000
+#define LANG_MAX_INCLUDE_DEPTH 200
+#define LANG_MAX_MACRO_DEPTH 10000
+
+/* A parse in progress: the whole scene (index 0) or a nested one. */
+typedef struct nested_parse {
+  int start;      /* its START_ token */
+  int frame;      /* the source frame it started in */
+  bool suspect;   /* a declaration ran in that frame while this #declare
+                     value was still being read: its ';' is missing */
+  srcloc suspect_at;
+} nested_parse;
+
 typedef struct lang {
   scene *scene;
   arena *mem;     /* the scene arena: values that outlive a statement */
@@ -50,6 +64,10 @@ typedef struct lang {
   value result;
   int result_term;
   int nesting; /* nested parses in progress */
+  nested_parse parses[LANG_MAX_NESTED_PARSES + 1];
+  /* the '{' delivered and not yet closed, for "has no matching '}'" */
+  srcloc *open_braces;
+  int n_open_braces, cap_open_braces;
   bool aborted; /* a syntax error ended the parse */
   /* #version in effect */
   double version;
@@ -58,11 +76,6 @@ typedef struct lang {
   finish *default_finish;
   const pigment *default_pigment;
 } lang;
-
-/* Limits that end with an error instead of exhausting the stack. */
-#define LANG_MAX_NESTED_PARSES 2000
-#define LANG_MAX_INCLUDE_DEPTH 200
-#define LANG_MAX_MACRO_DEPTH 10000
 
 /* Parses path into s.  Returns false if any error was reported. */
 bool lang_parse_file(scene *s, const char *path, const lang_options *opt);

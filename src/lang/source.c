@@ -33,18 +33,31 @@ static const char *cond_name(cond_kind k) {
   return "#if";
 }
 
+/* The chain printed under a message shows this many of the innermost
+ * frames and of the outermost ones; a runaway recursion would otherwise
+ * print thousands of identical lines. */
+#define CHAIN_INNER 6
+#define CHAIN_OUTER 3
+
+static void print_frame(FILE *out, const frame *f) {
+  char where[512];
+  diag_format_loc(f->from, where, sizeof where);
+  if (f->kind == FRAME_MACRO)
+    fprintf(out, " in macro %s called at %s\n", sym_name(f->macro->name), where);
+  else
+    fprintf(out, " in %s included at %s\n", f->file->name, where);
+}
+
 /* Prints the chain of macro calls and includes after a message. */
 static void print_chain(void *ud, FILE *out) {
   lang *L = ud;
-  for (int i = L->src.n_frames - 1; i > 0; i--) {
-    const frame *f = &L->src.frames[i];
-    char where[512];
-    diag_format_loc(f->from, where, sizeof where);
-    if (f->kind == FRAME_MACRO)
-      fprintf(out, " in macro %s called at %s\n", sym_name(f->macro->name),
-              where);
-    else
-      fprintf(out, " in %s included at %s\n", f->file->name, where);
+  int n = L->src.n_frames - 1; /* frames above the main file */
+  for (int k = 0; k < n; k++) {
+    if (k == CHAIN_INNER && n > CHAIN_INNER + CHAIN_OUTER) {
+      fprintf(out, " ... %d more\n", n - CHAIN_INNER - CHAIN_OUTER);
+      k = n - CHAIN_OUTER;
+    }
+    print_frame(out, &L->src.frames[n - k]);
   }
 }
 
@@ -475,9 +488,7 @@ static void do_include(lang *L, srcloc at) {
   char *path = find_include(L, name);
   if (!path) {
     diag_error(at, "cannot find include file \"%s\" (looked in the scene's "
-                   "folder, the +L paths and %s)", name,
-               L->opt->install_include_dir ? L->opt->install_include_dir
-                                           : "no installed folder");
+                   "folder, the +L folders and scry's include folder)", name);
     L->aborted = true;
     return;
   }
@@ -627,7 +638,22 @@ static void call_macro(lang *L, const macro_def *m, srcloc at) {
 
 /* ---- Delivery -------------------------------------------------------- */
 
+/* A declaration-like directive in the frame where a #declare value is
+ * still being read means that value never got its ';' (a macro's body
+ * may declare things inside a value, but runs in a frame of its own). */
+static void note_missing_semicolon(lang *L, int kind, srcloc at) {
+  nested_parse *np = &L->parses[L->nesting];
+  bool stmt = kind == D_DECLARE || kind == D_LOCAL || kind == D_MACRO ||
+              kind == D_INCLUDE || kind == D_VERSION || kind == D_UNDEF;
+  if (stmt && L->nesting > 0 && np->start == START_DECL &&
+      np->frame == L->src.n_frames - 1 && !np->suspect) {
+    np->suspect = true;
+    np->suspect_at = at;
+  }
+}
+
 static void directive(lang *L, int kind, srcloc at) {
+  note_missing_semicolon(L, kind, at);
   switch (kind) {
   case D_DECLARE: do_declare(L, false, at); return;
   case D_LOCAL: do_declare(L, true, at); return;
@@ -706,6 +732,17 @@ int source_next(lang *L, void *lvalp, srcloc *loc) {
       continue;
     }
     switch (kind) {
+    case '{':
+      if (L->n_open_braces == L->cap_open_braces) {
+        L->cap_open_braces = L->cap_open_braces ? L->cap_open_braces * 2 : 64;
+        L->open_braces = xrealloc(L->open_braces,
+                                  (size_t)L->cap_open_braces * sizeof *L->open_braces);
+      }
+      L->open_braces[L->n_open_braces++] = *loc;
+      return kind;
+    case '}':
+      if (L->n_open_braces) L->n_open_braces--;
+      return kind;
     case NUMBER: lval->num = lex_number(f->file->text + loc->off, NULL); return NUMBER;
     case STRING: return deliver_string(L, f->file, *loc, lval);
     case IDENT: {
