@@ -139,7 +139,28 @@ static void directive(struct lex_state *s, const char *text, size_t len,
   lex_error(s, off, msg);
 }
 
+/* A file with a NUL byte in it is binary, not a scene: one message says
+ * so instead of one per stray byte. */
+static bool is_binary(const srcfile *f, uint32_t *at) {
+  const char *nul = memchr(f->text, '\0', f->len);
+  if (!nul) return false;
+  *at = (uint32_t)(nul - f->text);
+  return true;
+}
+
 bool lex_file(srcfile *f) {
+  uint32_t nul;
+  if (is_binary(f, &nul)) {
+    diag_error(((srcloc){f->id, nul}), "this is not a scene file: it holds "
+               "binary data (a NUL byte at offset %u)", nul);
+    f->kind = malloc(sizeof *f->kind);
+    f->pos = malloc(sizeof *f->pos);
+    if (!f->kind || !f->pos) abort();
+    f->kind[0] = 0;
+    f->pos[0] = 0;
+    f->n_tok = 1;
+    return false;
+  }
   yyscan_t scanner;
   struct lex_state st;
   memset(&st, 0, sizeof st);

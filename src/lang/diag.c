@@ -43,7 +43,13 @@ static void show_line(FILE *out, srcfile *f, uint32_t off) {
   size_t len;
   const char *line = srcfile_line(f, off, &len);
   if (!line) return;
-  fprintf(out, " %.*s\n ", (int)len, line);
+  /* control characters would upset the terminal: shown as '?' */
+  fputc(' ', out);
+  for (size_t i = 0; i < len; i++) {
+    unsigned char c = (unsigned char)line[i];
+    fputc(c < 32 && c != '\t' ? '?' : c, out);
+  }
+  fputs("\n ", out);
   uint32_t lineno, col;
   srcfile_linecol(f, off, &lineno, &col);
   for (uint32_t i = 0; i + 1 < col && i < len; i++)
