@@ -121,11 +121,17 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
 %token <val> TRANSFORM_ID "transform identifier"
 %token <val> CAMERA_ID "camera identifier"
 %token <val> MACRO_ID "macro identifier"
+%token <val> ARRAY_ID "array identifier"
+%token UNDEFINED_ELEM "array element that is not defined"
+/* Sent by the token source after the last ']' of an array declaration's
+ * sizes when no initializer follows, so that the declaration ends without
+ * reading (and so running) the next directive. */
+%token ARRAY_END "end of the array's sizes"
 %token LE "<=" GE ">=" NE "!="
 
 /* Entry points (never in a file). */
 %token START_SCENE START_DECL START_COND START_ARG START_FLOAT
-%token START_STRING START_FOR
+%token START_STRING START_FOR START_INDEX START_RANGE START_DEFAULT
 
 /* Directives.  The token source consumes them; the parser never sees one
  * (a directive the source does not know reaches the parser and is
@@ -316,7 +322,10 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
 
 %type <val> expr sum term unary postfix primary vector full logic rel
 %type <val> colour colour_head colour2 rgb_form kw_colour string opt_num
-%type <val> decl_value arg_value any_id
+%type <val> decl_value arg_value any_id array_value
+%type <list> array_dims array_init init_list
+%type <node> init_item
+%type <num> defined_arg
 %type <node> object shape csg object_ref light transformation texture
 %type <node> pigment finish interior object_mod camera camera_item
 %type <node> texture_item finish_item interior_item light_item gs_item
@@ -346,6 +355,12 @@ start:
 | START_FOR expr ',' expr ')' { L->result = expr_pack(L, @2, 2, V2($2, $4)); YYACCEPT; }
 | START_FOR expr ',' expr ',' expr ')'
     { L->result = expr_pack(L, @2, 3, (value[]){$2, $4, $6}); YYACCEPT; }
+| START_INDEX expr ']'        { L->result = $2; YYACCEPT; }
+| START_RANGE '(' expr ',' expr ')'
+    { L->result = expr_pack(L, @3, 2, V2($3, $5)); YYACCEPT; }
+| START_DEFAULT '{' texture '}'  { eval_default(L, $3); YYACCEPT; }
+| START_DEFAULT '{' pigment '}'  { eval_default(L, $3); YYACCEPT; }
+| START_DEFAULT '{' finish '}'   { eval_default(L, $3); YYACCEPT; }
 ;
 
 /* #declare NAME = value: numbers, vectors and colours end with `;`; a
@@ -361,6 +376,7 @@ decl_value:
 | interior                    { $$ = eval_interior_value(L, $1); }
 | camera                      { $$ = eval_camera_value(L, $1); }
 | transform_block             { $$ = eval_transform_value(L, $1); }
+| array_value
 | any_id
 ;
 
@@ -374,13 +390,40 @@ arg_value:
 | interior                    { $$ = eval_interior_value(L, $1); }
 | camera                      { $$ = eval_camera_value(L, $1); }
 | transform_block             { $$ = eval_transform_value(L, $1); }
+| array_value
 | any_id
+;
+
+/* array[N]...[M] [{ ITEMS }]: the sizes, then an optional initializer
+ * whose items are values or nested { } lists, one level per dimension. */
+array_value:
+  K_ARRAY array_dims ARRAY_END   { $$ = eval_array(L, @1, $2, NULL); }
+| K_ARRAY array_dims array_init  { $$ = eval_array(L, @1, $2, $3.head); }
+;
+
+array_dims:
+  '[' expr ']'                { $$ = ast_list_one(ast_new(L, AST_VALUE, @2, 1, V1($2), L1(@2))); }
+| array_dims '[' expr ']'     { $$ = ast_list_add($1, ast_new(L, AST_VALUE, @3, 1, V1($3), L1(@3))); }
+;
+
+array_init:
+  '{' init_list '}'           { $$ = ast_list_one(ast_block(L, AST_LIST, @1, 0, NULL, NULL, $2)); }
+;
+
+init_list:
+  init_item                   { $$ = ast_list_one($1); }
+| init_list ',' init_item     { $$ = ast_list_add($1, $3); }
+;
+
+init_item:
+  arg_value                   { $$ = ast_new(L, AST_VALUE, @1, 1, V1($1), L1(@1)); }
+| array_init                  { $$ = $1.head; }
 ;
 
 /* Identifiers of scene things used whole, as in #declare A = B; */
 any_id:
   OBJECT_ID | TEXTURE_ID | PIGMENT_ID | FINISH_ID | INTERIOR_ID
-| TRANSFORM_ID | CAMERA_ID
+| TRANSFORM_ID | CAMERA_ID | ARRAY_ID
 ;
 
 /* ---- The scene ------------------------------------------------------- */
@@ -776,6 +819,18 @@ primary:
 | '(' full ')'                { $$ = $2; }
 | const_kw                    { $$ = expr_constant(L, $1, @1); }
 | num_fn '(' args ')'         { $$ = expr_call(L, $1, @1, $3); }
+| K_DEFINED '(' defined_arg ')'  { $$ = value_float($3); }
+| K_DIMENSIONS '(' ARRAY_ID ')'  { $$ = value_float($3.u.arr->ndims); }
+| K_DIMENSION_SIZE '(' ARRAY_ID ',' expr ')'
+    { $$ = eval_dimension_size(L, $3, $5, @5); }
+;
+
+/* defined(NAME): an identifier of any kind is defined; an undeclared one
+ * or an array element not yet given a value is not. */
+defined_arg:
+  IDENT { $$ = 0; } | UNDEFINED_ELEM { $$ = 0; }
+| NUM_ID { $$ = 1; } | STRING_ID { $$ = 1; } | any_id { $$ = 1; }
+| MACRO_ID { $$ = 1; }
 ;
 
 vector:
@@ -927,6 +982,10 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct lang *L) {
   const srcloc *at = yypcontext_location(ctx);
   if (bad == YYSYMBOL_IDENT) {
     eval_undeclared(L, *at);
+    return 0;
+  }
+  if (bad == YYSYMBOL_UNDEFINED_ELEM) {
+    diag_error(*at, "%s is used before it is given a value", L->undefined_elem);
     return 0;
   }
   const nested_parse *np = &L->parses[L->nesting];

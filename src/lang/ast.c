@@ -64,6 +64,7 @@ static const char *node_name(int kind) {
   case AST_IDENT: return "identifier";
   case AST_COLOUR: return "color";
   case AST_VALUE: return "value";
+  case AST_LIST: return "list";
   }
   return lex_keyword_name(kind);
 }

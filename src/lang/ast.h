@@ -33,6 +33,7 @@ enum {
   AST_IDENT = 1,  /* an identifier used as a block's base (v[0]) */
   AST_COLOUR = 2, /* a colour given as a block's first item (v[0]) */
   AST_VALUE = 3,  /* a bare value item (v[0]) */
+  AST_LIST = 4,   /* a { } list of items (array initializers) */
 };
 
 typedef struct ast_list {

@@ -566,6 +566,106 @@ static void eval_global_settings(lang *L, ast *node) {
   }
 }
 
+/* ---- Arrays ---------------------------------------------------------- */
+
+/* Arrays larger than this are refused: a typo in a size should not take
+ * all the memory there is. */
+#define ARRAY_MAX_ELEMENTS 100000000u
+
+/* Fills elements [*at, ...) of a from an initializer list for dimension
+ * d; reports a list of the wrong length. */
+static bool fill_array(lang *L, varray *a, int d, const ast *list, size_t *at) {
+  uint32_t count = 0;
+  for (const ast *it = list->kids; it; it = it->next) count++;
+  if (count != a->dims[d]) {
+    diag_error(list->loc, "this list has %u item%s but the array's dimension %d "
+               "has %u", count, count == 1 ? "" : "s", d + 1, a->dims[d]);
+    return false;
+  }
+  for (const ast *it = list->kids; it; it = it->next) {
+    bool nested = it->kind == AST_LIST;
+    if (nested != (d + 1 < a->ndims)) {
+      diag_error(it->loc, nested ? "a value is expected here, not a { } list"
+                                 : "a { } list is expected here, one for each "
+                                   "dimension");
+      return false;
+    }
+    if (nested) {
+      if (!fill_array(L, a, d + 1, it, at)) return false;
+    } else {
+      a->elem[(*at)++] = it->v[0];
+    }
+  }
+  return true;
+}
+
+value eval_array(lang *L, srcloc at, ast_list dims, ast *init) {
+  value v = {.kind = VAL_NONE};
+  varray *a = ARENA_NEW(L->mem, varray);
+  size_t n = 1;
+  for (ast *d = dims.head; d; d = d->next) {
+    if (a->ndims == ARRAY_MAX_DIMS) {
+      diag_error(d->loc, "an array has at most %d dimensions", ARRAY_MAX_DIMS);
+      return v;
+    }
+    double size = expr_get_float(L, &d->v[0], d->vloc[0], "an array size");
+    if (!(size >= 1) || size * (double)n > ARRAY_MAX_ELEMENTS) {
+      diag_error(d->vloc[0], "an array size must be between 1 and %u elements "
+                 "in all, not %g", ARRAY_MAX_ELEMENTS, size);
+      return v;
+    }
+    a->dims[a->ndims++] = (uint32_t)size;
+    n *= (uint32_t)size;
+  }
+  a->n = n;
+  a->elem = arena_zalloc(L->mem, n * sizeof *a->elem);
+  size_t filled = 0;
+  if (init && !fill_array(L, a, 0, init, &filled)) return v;
+  (void)at;
+  v.kind = VAL_ARRAY;
+  v.u.arr = a;
+  return v;
+}
+
+value eval_dimension_size(lang *L, value array, value dim, srcloc at) {
+  double d = expr_get_float(L, &dim, at, "the dimension");
+  const varray *a = array.u.arr;
+  int i = (int)d;
+  if (i < 1 || i > a->ndims) {
+    diag_error(at, "dimension_size: the array has %d dimension%s, not %g",
+               a->ndims, a->ndims == 1 ? "" : "s", d);
+    return value_float(0);
+  }
+  return value_float(a->dims[i - 1]);
+}
+
+/* ---- Defaults -------------------------------------------------------- */
+
+void eval_default(lang *L, ast *node) {
+  switch (node->kind) {
+  case K_TEXTURE: {
+    texture *t = eval_texture(L, node);
+    L->default_pigment = t->pigment;
+    L->default_finish = (finish *)t->finish;
+    break;
+  }
+  case K_PIGMENT: L->default_pigment = eval_pigment(L, node, L->default_pigment); break;
+  case K_FINISH:
+    L->default_finish = (finish *)eval_finish(L, node, L->default_finish);
+    break;
+  }
+  L->default_texture = NULL;
+}
+
+/* Objects that reach the scene with no texture get the default texture in
+ * effect at that moment (not when they were declared). */
+static void give_default_texture(lang *L, object *o) {
+  for (uint32_t i = 0; i < o->n_kids; i++) give_default_texture(L, o->kids[i]);
+  if (o->tex || !o->ops || o->n_kids) return;
+  if (!L->default_texture) L->default_texture = texture_new(L);
+  o->tex = L->default_texture;
+}
+
 /* ---- Statements ------------------------------------------------------ */
 
 void eval_statement(lang *L, ast *node) {
@@ -579,7 +679,10 @@ void eval_statement(lang *L, ast *node) {
     break;
   default: {
     object *o = eval_object(L, node);
-    if (o) scene_add_object(L->scene, o);
+    if (o) {
+      scene_add_object(L->scene, o);
+      give_default_texture(L, o);
+    }
     break;
   }
   }

@@ -22,6 +22,12 @@ value eval_interior_value(struct lang *L, ast *node);
 value eval_camera_value(struct lang *L, ast *node);
 value eval_transform_value(struct lang *L, ast *node);
 
+/* array[N]...: a new array, filled from the initializer list if any. */
+value eval_array(struct lang *L, srcloc at, ast_list dims, ast *init);
+value eval_dimension_size(struct lang *L, value array, value dim, srcloc at);
+/* #default { texture | pigment | finish } */
+void eval_default(struct lang *L, ast *node);
+
 /* Reports the undeclared identifier at `at`, suggesting the declared name
  * nearest to it. */
 void eval_undeclared(struct lang *L, srcloc at);

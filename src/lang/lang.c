@@ -31,6 +31,7 @@ bool lang_parse_nested(lang *L, int start, value *result, int *term) {
   np->start = start;
   np->frame = L->src.n_frames - 1;
   np->suspect = false;
+  np->array_state = 0;
   arena_mark mark = arena_save(&L->ast_mem);
   L->start_token = start;
   L->result.kind = VAL_NONE;

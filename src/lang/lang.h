@@ -48,6 +48,9 @@ typedef struct nested_parse {
   bool suspect;   /* a declaration ran in that frame while this #declare
                      value was still being read: its ';' is missing */
   srcloc suspect_at;
+  /* after 'array': 1 while its [sizes] are being read, with the bracket
+   * depth, so that ARRAY_END can be sent after the last ']' */
+  int array_state, array_depth;
 } nested_parse;
 
 typedef struct lang {
@@ -61,6 +64,7 @@ typedef struct lang {
    * arguments): the pseudo-token that selects the entry point, and the
    * result the entry rule leaves */
   int start_token;
+  int pending_token; /* a token the source sends before reading on */
   value result;
   int result_term;
   int nesting; /* nested parses in progress */
@@ -75,6 +79,9 @@ typedef struct lang {
   /* #default */
   finish *default_finish;
   const pigment *default_pigment;
+  texture *default_texture; /* made from the two above when first needed */
+  /* the array element last delivered as UNDEFINED_ELEM, for messages */
+  char undefined_elem[128];
 } lang;
 
 /* Parses path into s.  Returns false if any error was reported. */

@@ -29,6 +29,7 @@ static const char *cond_name(cond_kind k) {
   case COND_IF: return "#if";
   case COND_WHILE: return "#while";
   case COND_FOR: return "#for";
+  case COND_SWITCH: return "#switch";
   }
   return "#if";
 }
@@ -202,12 +203,15 @@ static bool parse_condition(lang *L, srcloc at, bool *truth) {
   return true;
 }
 
-/* Skips the tokens of the current frame up to the #else, #elseif or #end
- * that belongs to the block opened at `opened`, counting nested block
- * directives but never braces.  Returns the directive that stopped it
- * (consumed), or 0 when the frame ended first (reported). */
-static int skip_block(lang *L, srcloc opened, const char *what,
-                      bool stop_at_else) {
+/* Where skip_block stops: at the block's #end only, also at an #else or
+ * #elseif of an #if, or also at a #case, #range or #else of a #switch. */
+typedef enum skip_mode { SKIP_TO_END, SKIP_TO_ELSE, SKIP_TO_CLAUSE } skip_mode;
+
+/* Skips the tokens of the current frame up to the directive that ends or
+ * divides the block opened at `opened`, counting nested block directives
+ * but never braces.  Returns the directive that stopped it (consumed), or
+ * 0 when the frame ended first (reported). */
+static int skip_block(lang *L, srcloc opened, const char *what, skip_mode mode) {
   frame *f = top(L);
   int depth = 0;
   while (f->pos < f->end) {
@@ -222,8 +226,14 @@ static int skip_block(lang *L, srcloc opened, const char *what,
       depth--;
       break;
     case D_ELSE:
+      if (depth == 0 && mode != SKIP_TO_END) return k;
+      break;
     case D_ELSEIF:
-      if (depth == 0 && stop_at_else) return k;
+      if (depth == 0 && mode == SKIP_TO_ELSE) return k;
+      break;
+    case D_CASE:
+    case D_RANGE:
+      if (depth == 0 && mode == SKIP_TO_CLAUSE) return k;
       break;
     }
   }
@@ -235,7 +245,7 @@ static int skip_block(lang *L, srcloc opened, const char *what,
 /* After a false condition: find the branch to run, if any. */
 static void skip_to_branch(lang *L, srcloc at) {
   for (;;) {
-    int k = skip_block(L, at, "#if", true);
+    int k = skip_block(L, at, "#if", SKIP_TO_ELSE);
     if (k == D_ELSE) {
       push_cond(L, COND_IF, at);
       return;
@@ -278,6 +288,9 @@ static void do_ifdef(lang *L, bool negate, srcloc at) {
  * is skipped. */
 static void do_else(lang *L, int kind, srcloc at) {
   cond *c = open_cond(L);
+  /* reached while running a #switch clause: it falls through, as POV-Ray
+   * 3.7 does it (the reference says otherwise; the program wins) */
+  if (c && c->kind == COND_SWITCH && kind == D_ELSE) return;
   if (!c || c->kind != COND_IF) {
     diag_error(at, "%s without #if", kind == D_ELSE ? "#else" : "#elseif");
     L->aborted = true;
@@ -285,7 +298,7 @@ static void do_else(lang *L, int kind, srcloc at) {
   }
   srcloc opened = c->loc;
   L->src.n_conds--;
-  skip_block(L, opened, "#if", false);
+  skip_block(L, opened, "#if", SKIP_TO_END);
 }
 
 static long loop_limit(lang *L) {
@@ -306,7 +319,7 @@ static void do_while(lang *L, srcloc at) {
   bool truth;
   if (!parse_condition(L, at, &truth)) return;
   if (!truth) {
-    skip_block(L, at, "#while", false);
+    skip_block(L, at, "#while", SKIP_TO_END);
     return;
   }
   cond *c = push_cond(L, COND_WHILE, at);
@@ -335,7 +348,7 @@ static void do_for(lang *L, srcloc at) {
   sym_local(s, value_float(start), nat);
   cond probe = {.step = step, .end = end};
   if (!for_continues(&probe, start)) {
-    skip_block(L, at, "#for", false);
+    skip_block(L, at, "#for", SKIP_TO_END);
     return;
   }
   cond *c = push_cond(L, COND_FOR, at);
@@ -354,7 +367,8 @@ static void do_end(lang *L, srcloc at) {
   }
   frame *f = top(L);
   switch (c->kind) {
-  case COND_IF: L->src.n_conds--; return;
+  case COND_IF:
+  case COND_SWITCH: L->src.n_conds--; return;
   case COND_WHILE: {
     if (!count_iteration(L, c)) return;
     uint32_t after = f->pos;
@@ -388,7 +402,200 @@ static void do_end(lang *L, srcloc at) {
   }
 }
 
+/* ---- #switch --------------------------------------------------------- */
+
+/* Equal for #case, as POV-Ray compares them (reference 3.3.2.6.4). */
+#define CASE_EPSILON 1e-10
+
+static bool parse_float_in_parens(lang *L, srcloc at, double *v) {
+  if (raw_peek(L, 0) != '(') {
+    diag_error(source_here(L), "expected '(' after the directive");
+    L->aborted = true;
+    return false;
+  }
+  value r;
+  if (!lang_parse_nested(L, START_COND, &r, NULL)) return false;
+  *v = expr_get_float(L, &r, at, "the value");
+  return true;
+}
+
+/* #case (V) or #range (LO, HI) just read: does its clause run? */
+static bool clause_matches(lang *L, int kind, srcloc at, double tested,
+                           bool *ok) {
+  *ok = false;
+  if (kind == D_CASE) {
+    double v;
+    if (!parse_float_in_parens(L, at, &v)) return false;
+    *ok = true;
+    return fabs(v - tested) < CASE_EPSILON;
+  }
+  value r;
+  if (raw_peek(L, 0) != '(') {
+    diag_error(source_here(L), "expected '(' after #range");
+    L->aborted = true;
+    return false;
+  }
+  if (!lang_parse_nested(L, START_RANGE, &r, NULL)) return false;
+  *ok = true;
+  return r.u.v[0] <= tested && tested <= r.u.v[1];
+}
+
+/* Skips a parenthesised condition without evaluating it. */
+static void skip_parens(lang *L, srcloc at) {
+  frame *f = top(L);
+  if (f->pos >= f->end || f->file->kind[f->pos] != '(') {
+    diag_error(at, "expected '(' after the directive");
+    L->aborted = true;
+    return;
+  }
+  int depth = 0;
+  while (f->pos < f->end) {
+    int k = f->file->kind[f->pos++];
+    if (k == '(') depth++;
+    if (k == ')' && --depth == 0) return;
+  }
+}
+
+/* Skips to the next clause of the open #switch that matches, or past its
+ * #end when none does. */
+static void next_clause(lang *L) {
+  cond *c = open_cond(L);
+  srcloc opened = c->loc;
+  double tested = c->value;
+  for (;;) {
+    srcloc at = source_here(L);
+    int k = skip_block(L, opened, "#switch", SKIP_TO_CLAUSE);
+    if (k == 0) return;
+    if (k == D_END) {
+      L->src.n_conds--;
+      return;
+    }
+    if (k == D_ELSE) return;
+    bool ok;
+    bool match = clause_matches(L, k, at, tested, &ok);
+    if (!ok || match) return;
+  }
+}
+
+static void do_switch(lang *L, srcloc at) {
+  double v;
+  if (!parse_float_in_parens(L, at, &v)) return;
+  cond *c = push_cond(L, COND_SWITCH, at);
+  c->value = v;
+  next_clause(L);
+}
+
+/* #case or #range reached while running a clause: without a #break the
+ * clause falls through into the next one whatever its condition, as
+ * POV-Ray 3.7 does it; the condition is skipped unread. */
+static void do_case(lang *L, int kind, srcloc at) {
+  cond *c = open_cond(L);
+  if (!c || c->kind != COND_SWITCH) {
+    diag_error(at, "%s outside #switch", kind == D_CASE ? "#case" : "#range");
+    L->aborted = true;
+    return;
+  }
+  skip_parens(L, at);
+}
+
+/* #break leaves the innermost #switch, #while or #for (skipping to its
+ * #end), or else ends the macro it is in. */
+static void do_break(lang *L, srcloc at) {
+  source *s = &L->src;
+  frame *f = top(L);
+  uint32_t i = s->n_conds;
+  while (i > f->cond_base && s->conds[i - 1].kind == COND_IF) i--;
+  if (i > f->cond_base) {
+    cond target = s->conds[i - 1];
+    int levels = (int)(s->n_conds - (i - 1));
+    s->n_conds = i - 1;
+    for (int k = 0; k < levels; k++)
+      if (skip_block(L, target.loc, cond_name(target.kind), SKIP_TO_END) == 0) return;
+    return;
+  }
+  if (f->kind == FRAME_MACRO) {
+    s->n_conds = f->cond_base;
+    f->pos = f->end;
+    return;
+  }
+  diag_error(at, "#break outside #switch, #while, #for or #macro");
+  L->aborted = true;
+}
+
 /* ---- Declarations ---------------------------------------------------- */
+
+/* NAME[i][j]...: reads one index per dimension (each a nested parse up
+ * to its ']') and gives the element's place in the flat array. */
+static bool array_index(lang *L, const varray *a, sym_id name, srcloc at,
+                        size_t *flat, char *desc, size_t desc_size) {
+  size_t idx = 0;
+  int len = snprintf(desc, desc_size, "%s", sym_name(name));
+  for (int d = 0; d < a->ndims; d++) {
+    if (raw_peek(L, 0) != '[') {
+      diag_error(source_here(L), "%s has %d dimensions: give an index for "
+                 "each", sym_name(name), a->ndims);
+      L->aborted = true;
+      return false;
+    }
+    top(L)->pos++;
+    srcloc iat = source_here(L);
+    value v;
+    if (!lang_parse_nested(L, START_INDEX, &v, NULL)) return false;
+    double i = expr_get_float(L, &v, iat, "an array index");
+    if (i < 0 || i >= a->dims[d]) {
+      diag_error(iat, "index %g is out of range for %s: dimension %d has "
+                 "%u elements (0 to %u)", i, sym_name(name), d + 1, a->dims[d],
+                 a->dims[d] - 1);
+      L->aborted = true;
+      return false;
+    }
+    if (len < (int)desc_size)
+      len += snprintf(desc + len, desc_size - (size_t)len, "[%u]", (unsigned)i);
+    idx = idx * a->dims[d] + (size_t)i;
+  }
+  if (raw_peek(L, 0) == '[') {
+    diag_error(source_here(L), "%s has only %d dimension%s", sym_name(name),
+               a->ndims, a->ndims == 1 ? "" : "s");
+    L->aborted = true;
+    return false;
+  }
+  (void)at;
+  *flat = idx;
+  return true;
+}
+
+/* #declare NAME[i]... = VALUE: assigns one element of an array. */
+static void declare_element(lang *L, sym_id s, srcloc nat) {
+  binding *b = sym_lookup(s);
+  if (!b || b->val.kind != VAL_ARRAY) {
+    diag_error(nat, "%s is not an array", sym_name(s));
+    L->aborted = true;
+    return;
+  }
+  varray *a = b->val.u.arr;
+  size_t flat;
+  char desc[128];
+  if (!array_index(L, a, s, nat, &flat, desc, sizeof desc)) return;
+  if (!expect_raw(L, '=', "'=' after the array element")) return;
+  value v;
+  if (!lang_parse_nested(L, START_DECL, &v, NULL)) return;
+  if (!value_is_numeric(&v) && raw_peek(L, 0) == ';') top(L)->pos++;
+  if (v.kind == VAL_NONE) return;
+  /* POV-Ray's arrays hold one kind of value: the first one stored */
+  for (size_t i = 0; i < a->n; i++) {
+    const value *e = &a->elem[i];
+    if (e->kind == VAL_NONE) continue;
+    if (e->kind != v.kind || (e->kind == VAL_VECTOR && e->dim != v.dim)) {
+      diag_error(nat, "cannot store a %s in %s: its elements are %ss",
+                 value_kind_name((value_kind)v.kind), desc,
+                 value_kind_name((value_kind)e->kind));
+      L->aborted = true;
+      return;
+    }
+    break;
+  }
+  a->elem[flat] = v;
+}
 
 static void do_declare(lang *L, bool local, srcloc at) {
   (void)at;
@@ -396,6 +603,10 @@ static void do_declare(lang *L, bool local, srcloc at) {
   srcloc nat;
   const char *name = local ? "#local" : "#declare";
   if (!expect_ident(L, name, &s, &nat)) return;
+  if (raw_peek(L, 0) == '[') {
+    declare_element(L, s, nat);
+    return;
+  }
   if (!expect_raw(L, '=', "'=' after the identifier")) return;
   value v;
   if (!lang_parse_nested(L, START_DECL, &v, NULL)) return;
@@ -405,6 +616,13 @@ static void do_declare(lang *L, bool local, srcloc at) {
     sym_local(s, v, nat);
   else
     sym_declare(s, v, nat);
+}
+
+/* #default { texture | pigment | finish } */
+static void do_default(lang *L, srcloc at) {
+  (void)at;
+  value v;
+  lang_parse_nested(L, START_DEFAULT, &v, NULL);
 }
 
 static void do_undef(lang *L, srcloc at) {
@@ -543,7 +761,7 @@ static void do_macro(lang *L, srcloc at) {
   }
   frame *f = top(L);
   uint32_t body = f->pos;
-  if (skip_block(L, at, "#macro", false) != D_END) return;
+  if (skip_block(L, at, "#macro", SKIP_TO_END) != D_END) return;
   macro_def *m = ARENA_NEW(L->mem, macro_def);
   m->name = name;
   m->n_params = n;
@@ -669,6 +887,11 @@ static void directive(lang *L, int kind, srcloc at) {
   case D_WHILE: do_while(L, at); return;
   case D_FOR: do_for(L, at); return;
   case D_MACRO: do_macro(L, at); return;
+  case D_SWITCH: do_switch(L, at); return;
+  case D_CASE:
+  case D_RANGE: do_case(L, kind, at); return;
+  case D_BREAK: do_break(L, at); return;
+  case D_DEFAULT: do_default(L, at); return;
   case D_DEBUG:
   case D_WARNING:
   case D_ERROR: do_message(L, kind, at); return;
@@ -691,6 +914,7 @@ static int id_token(value_kind k) {
   case VAL_INTERIOR: return INTERIOR_ID;
   case VAL_TRANSFORM: return TRANSFORM_ID;
   case VAL_CAMERA: return CAMERA_ID;
+  case VAL_ARRAY: return ARRAY_ID;
   default: return MACRO_ID;
   }
 }
@@ -712,9 +936,52 @@ static int deliver_string(lang *L, srcfile *file, srcloc at, YYSTYPE *lval) {
   return STRING;
 }
 
+/* After 'array', the source watches the brackets of the sizes: after the
+ * last ']' with no '{' following, ARRAY_END lets the declaration end
+ * without reading the next token (which might be a directive). */
+static void track_array_sizes(lang *L, int kind) {
+  nested_parse *np = &L->parses[L->nesting];
+  if (kind == K_ARRAY) {
+    np->array_state = 1;
+    np->array_depth = 0;
+    return;
+  }
+  if (!np->array_state) return;
+  if (kind == '[') {
+    np->array_depth++;
+  } else if (kind == ']') {
+    if (--np->array_depth == 0 && raw_peek(L, 0) != '[') {
+      np->array_state = 0;
+      if (raw_peek(L, 0) != '{') L->pending_token = ARRAY_END;
+    }
+  } else if (np->array_depth == 0) {
+    np->array_state = 0;
+  }
+}
+
+/* NAME[i]... in the stream: the element's value as an identifier token of
+ * its kind, or UNDEFINED_ELEM when it has none yet. */
+static int deliver_element(lang *L, sym_id name, const varray *a, srcloc at,
+                           YYSTYPE *lval) {
+  size_t flat;
+  if (!array_index(L, a, name, at, &flat, L->undefined_elem,
+                   sizeof L->undefined_elem))
+    return 0;
+  const value *v = &a->elem[flat];
+  if (v->kind == VAL_NONE) return UNDEFINED_ELEM;
+  lval->val = *v;
+  return id_token((value_kind)v->kind);
+}
+
 int source_next(lang *L, void *lvalp, srcloc *loc) {
   YYSTYPE *lval = lvalp;
   source *s = &L->src;
+  if (L->pending_token) {
+    int t = L->pending_token;
+    L->pending_token = 0;
+    *loc = s->last;
+    return t;
+  }
   for (;;) {
     if (L->aborted || diag_too_many() || s->n_frames == 0) return 0;
     frame *f = top(L);
@@ -731,6 +998,7 @@ int source_next(lang *L, void *lvalp, srcloc *loc) {
       directive(L, kind, *loc);
       continue;
     }
+    track_array_sizes(L, kind);
     switch (kind) {
     case '{':
       if (L->n_open_braces == L->cap_open_braces) {
@@ -752,10 +1020,12 @@ int source_next(lang *L, void *lvalp, srcloc *loc) {
         lval->sym = sym;
         return IDENT;
       }
-      if (b->val.kind == VAL_MACRO) {
+      if (b->val.kind == VAL_MACRO && raw_peek(L, 0) == '(') {
         call_macro(L, b->val.u.macro, *loc);
         continue;
       }
+      if (b->val.kind == VAL_ARRAY && raw_peek(L, 0) == '[')
+        return deliver_element(L, sym, b->val.u.arr, *loc, lval);
       lval->val = b->val;
       return id_token((value_kind)b->val.kind);
     }

@@ -39,7 +39,7 @@ typedef struct frame {
   const struct macro_def *macro;
 } frame;
 
-typedef enum cond_kind { COND_IF, COND_WHILE, COND_FOR } cond_kind;
+typedef enum cond_kind { COND_IF, COND_WHILE, COND_FOR, COND_SWITCH } cond_kind;
 
 /* An open #if, #while or #for. */
 typedef struct cond {
@@ -49,6 +49,7 @@ typedef struct cond {
   long iterations;
   sym_id var;          /* #for: the loop variable */
   double end, step;
+  double value;        /* #switch: the value the clauses test */
 } cond;
 
 typedef struct macro_def {

@@ -27,6 +27,7 @@
   X(INTERIOR, "interior")                                                     \
   X(TRANSFORM, "transform")                                                   \
   X(CAMERA, "camera")                                                         \
+  X(ARRAY, "array")                                                           \
   X(MACRO, "macro")
 
 typedef enum value_kind {
@@ -44,6 +45,16 @@ typedef struct vstring {
 
 struct macro_def;
 
+/* An array of up to five dimensions, stored flat in row-major order.  An
+ * element of kind VAL_NONE has not been given a value yet. */
+#define ARRAY_MAX_DIMS 5
+typedef struct varray {
+  int ndims;
+  uint32_t dims[ARRAY_MAX_DIMS];
+  size_t n;
+  struct value *elem;
+} varray;
+
 typedef struct value {
   uint8_t kind; /* value_kind */
   uint8_t dim;  /* VAL_VECTOR: 2..5 components; VAL_COLOUR: 5 */
@@ -58,6 +69,7 @@ typedef struct value {
     const xform *xf;
     const camera *cam;
     const struct macro_def *macro;
+    varray *arr;
   } u;
 } value;
 
