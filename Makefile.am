@@ -45,6 +45,7 @@ libscry_a_SOURCES = \
 	src/lang/value.c src/lang/value.h src/lang/ast.c src/lang/ast.h \
 	src/lang/expr.c src/lang/expr.h src/lang/source.c src/lang/source.h \
 	src/lang/eval.c src/lang/eval.h src/lang/lang.c src/lang/lang.h \
+	src/lang/fn.c src/lang/fn.h src/lang/fnparse.c src/lang/fnparse.h \
 	src/scene/colour.h src/scene/scene.c src/scene/scene.h \
 	src/shapes/shape.h src/shapes/object.c src/shapes/sphere.c \
 	src/shapes/plane.c src/shapes/box.c src/shapes/csg.c \

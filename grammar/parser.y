@@ -38,6 +38,7 @@
 %code requires {
 #include "lang/ast.h"
 #include "lang/diag.h"
+#include "lang/fn.h"
 #include "lang/value.h"
 struct lang;
 }
@@ -60,6 +61,7 @@ int parser_run(struct lang *L);
 
 #include "lang/eval.h"
 #include "lang/expr.h"
+#include "lang/fnparse.h"
 #include "lang/lang.h"
 #include "lang/lex.h"
 
@@ -105,6 +107,7 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
   ast_list list;
   uint32_t sym;
   int tok;
+  fn_node *fnode;
 }
 
 %token END 0 "end of file"
@@ -127,6 +130,8 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
  * sizes when no initializer follows, so that the declaration ends without
  * reading (and so running) the next directive. */
 %token ARRAY_END "end of the array's sizes"
+%token <val> FUNCTION_ID "function identifier"
+%token <val> FNPARAM_ID "function parameter"
 %token LE "<=" GE ">=" NE "!="
 
 /* Entry points (never in a file). */
@@ -326,6 +331,8 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
 %type <list> array_dims array_init init_list
 %type <node> init_item
 %type <num> defined_arg
+%type <val> function_value
+%type <fnode> fexpr f_and f_rel f_sum f_term f_unary f_prim f_args f_arg_list
 %type <node> object shape csg object_ref light transformation texture
 %type <node> pigment finish interior object_mod camera camera_item
 %type <node> texture_item finish_item interior_item light_item gs_item
@@ -377,6 +384,7 @@ decl_value:
 | camera                      { $$ = eval_camera_value(L, $1); }
 | transform_block             { $$ = eval_transform_value(L, $1); }
 | array_value
+| function_value
 | any_id
 ;
 
@@ -391,6 +399,7 @@ arg_value:
 | camera                      { $$ = eval_camera_value(L, $1); }
 | transform_block             { $$ = eval_transform_value(L, $1); }
 | array_value
+| function_value
 | any_id
 ;
 
@@ -423,7 +432,7 @@ init_item:
 /* Identifiers of scene things used whole, as in #declare A = B; */
 any_id:
   OBJECT_ID | TEXTURE_ID | PIGMENT_ID | FINISH_ID | INTERIOR_ID
-| TRANSFORM_ID | CAMERA_ID | ARRAY_ID
+| TRANSFORM_ID | CAMERA_ID | ARRAY_ID | FUNCTION_ID
 ;
 
 /* ---- The scene ------------------------------------------------------- */
@@ -819,6 +828,7 @@ primary:
 | '(' full ')'                { $$ = $2; }
 | const_kw                    { $$ = expr_constant(L, $1, @1); }
 | num_fn '(' args ')'         { $$ = expr_call(L, $1, @1, $3); }
+| FUNCTION_ID '(' args ')'    { $$ = fnp_call(L, $1, $3, @1); }
 | K_DEFINED '(' defined_arg ')'  { $$ = value_float($3); }
 | K_DIMENSIONS '(' ARRAY_ID ')'  { $$ = value_float($3.u.arr->ndims); }
 | K_DIMENSION_SIZE '(' ARRAY_ID ',' expr ')'
@@ -912,6 +922,93 @@ arg_list:
 arg:
   full                        { $$ = ast_new(L, AST_VALUE, @1, 1, V1($1), L1(@1)); }
 | string                      { $$ = ast_new(L, AST_VALUE, @1, 1, V1($1), L1(@1)); }
+;
+
+/* ---- User functions (reference 3.3.1.8) ----------------------------- */
+
+/* function [(PARAMS)] { BODY }: the token source has read the parameter
+ * list and bound the names, so the body's identifiers arrive as
+ * FNPARAM_ID; x, y, z, u, v and t arrive as keywords and are looked up
+ * among the parameters here. */
+function_value:
+  K_FUNCTION '{' fexpr '}'    { $$ = fnp_define(L, $3, @1); }
+| K_FUNCTION '{' K_INTERNAL '(' expr ')' '}'
+    { $$ = fnp_internal(L, $5, @5); }
+;
+
+/* Functions have their own precedence: | lowest, then &, then one
+ * relational operator, then + -, then * /, then unary - +; relational
+ * operators need no parentheses here. */
+fexpr:
+  f_and
+| fexpr '|' f_and             { $$ = fnp_binary(L, FN_OR, $1, $3, @2); }
+;
+
+f_and:
+  f_rel
+| f_and '&' f_rel             { $$ = fnp_binary(L, FN_AND, $1, $3, @2); }
+;
+
+f_rel:
+  f_sum
+| f_sum '<' f_sum             { $$ = fnp_binary(L, FN_LT, $1, $3, @2); }
+| f_sum LE f_sum              { $$ = fnp_binary(L, FN_LE, $1, $3, @2); }
+| f_sum '=' f_sum             { $$ = fnp_binary(L, FN_EQ, $1, $3, @2); }
+| f_sum NE f_sum              { $$ = fnp_binary(L, FN_NE, $1, $3, @2); }
+| f_sum GE f_sum              { $$ = fnp_binary(L, FN_GE, $1, $3, @2); }
+| f_sum '>' f_sum             { $$ = fnp_binary(L, FN_GT, $1, $3, @2); }
+;
+
+f_sum:
+  f_term
+| f_sum '+' f_term            { $$ = fnp_binary(L, FN_ADD, $1, $3, @2); }
+| f_sum '-' f_term            { $$ = fnp_binary(L, FN_SUB, $1, $3, @2); }
+;
+
+f_term:
+  f_unary
+| f_term '*' f_unary          { $$ = fnp_binary(L, FN_MUL, $1, $3, @2); }
+| f_term '/' f_unary          { $$ = fnp_binary(L, FN_DIV, $1, $3, @2); }
+;
+
+f_unary:
+  f_prim
+| '-' f_unary                 { $$ = fnp_unary(L, FN_NEG, $2, @1); }
+| '+' f_unary                 { $$ = $2; }
+;
+
+f_prim:
+  NUMBER                      { $$ = fn_node_const(&L->ast_mem, $1, @1); }
+| NUM_ID                      { $$ = fnp_constant(L, $1, @1); }
+| FNPARAM_ID                  { $$ = fn_node_local(&L->ast_mem, (int)$1.u.v[0], @1); }
+| K_X { $$ = fnp_keyword(L, K_X, @1); } | K_Y { $$ = fnp_keyword(L, K_Y, @1); }
+| K_Z { $$ = fnp_keyword(L, K_Z, @1); } | K_U { $$ = fnp_keyword(L, K_U, @1); }
+| K_V { $$ = fnp_keyword(L, K_V, @1); } | K_T { $$ = fnp_keyword(L, K_T, @1); }
+| const_kw2                   { $$ = fn_node_const(&L->ast_mem, $1, @1); }
+| '(' fexpr ')'               { $$ = $2; }
+| num_fn '(' f_args ')'       { $$ = fnp_builtin(L, $1, $3, @1); }
+| FUNCTION_ID '(' f_args ')'  { $$ = fnp_user_call(L, $1, $3, @1); }
+| K_SUM '(' FNPARAM_ID ',' fexpr ',' fexpr ',' fexpr ')'
+    { $$ = fnp_loop(L, FN_SUM, (int)$3.u.v[0], $5, $7, $9, @1); }
+| K_PROD '(' FNPARAM_ID ',' fexpr ',' fexpr ',' fexpr ')'
+    { $$ = fnp_loop(L, FN_PROD, (int)$3.u.v[0], $5, $7, $9, @1); }
+;
+
+%type <num> const_kw2;
+const_kw2:
+  K_PI { $$ = 3.14159265358979323846; }
+| K_TRUE { $$ = 1; } | K_YES { $$ = 1; } | K_ON { $$ = 1; }
+| K_FALSE { $$ = 0; } | K_NO { $$ = 0; } | K_OFF { $$ = 0; }
+;
+
+f_args:
+  %empty                      { $$ = fnp_list(L, NULL, NULL); }
+| f_arg_list
+;
+
+f_arg_list:
+  fexpr                       { $$ = fnp_list(L, NULL, $1); }
+| f_arg_list ',' fexpr        { $$ = fnp_list(L, $1, $3); }
 ;
 
 string:

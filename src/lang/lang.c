@@ -36,6 +36,7 @@ bool lang_parse_nested(lang *L, int start, value *result, int *term) {
   L->start_token = start;
   L->result.kind = VAL_NONE;
   int rc = parser_run(L);
+  source_settle(L);
   value r = L->result;
   int t = L->result_term;
   arena_release(&L->ast_mem, mark);

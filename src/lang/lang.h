@@ -53,6 +53,16 @@ typedef struct nested_parse {
   int array_state, array_depth;
 } nested_parse;
 
+/* A function body being read: its parameters and sum/prod variables. */
+typedef struct fn_ctx {
+  int n_params, n_locals;
+  int kw_param[6]; /* index of x, y, z, u, v, t among the parameters, or -1 */
+  int brace_depth;
+  bool closed; /* its last '}' was read; popped before the next token */
+} fn_ctx;
+
+#define LANG_MAX_FN_NESTING 8
+
 typedef struct lang {
   scene *scene;
   arena *mem;     /* the scene arena: values that outlive a statement */
@@ -80,6 +90,9 @@ typedef struct lang {
   finish *default_finish;
   const pigment *default_pigment;
   texture *default_texture; /* made from the two above when first needed */
+  /* function bodies being read, innermost last */
+  fn_ctx fns[LANG_MAX_FN_NESTING];
+  int n_fns;
   /* the array element last delivered as UNDEFINED_ELEM, for messages */
   char undefined_elem[128];
 } lang;

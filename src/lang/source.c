@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "lang/expr.h"
+#include "lang/fn.h"
 #include "lang/lang.h"
 #include "lang/lex.h"
 #include "parser.h"
@@ -854,6 +855,109 @@ static void call_macro(lang *L, const macro_def *m, srcloc at) {
   free(args);
 }
 
+/* ---- Function bodies ------------------------------------------------- */
+
+static int keyword_param_slot(int kind) {
+  switch (kind) {
+  case K_X: return 0;
+  case K_Y: return 1;
+  case K_Z: return 2;
+  case K_U: return 3;
+  case K_V: return 4;
+  case K_T: return 5;
+  default: return -1;
+  }
+}
+
+/* Binds parameter number index by the raw token at `at`: a name, or one
+ * of x y z u v t (x is u and y is v). */
+static bool bind_param(lang *L, fn_ctx *c, int kind, srcloc at, int index) {
+  int slot = keyword_param_slot(kind);
+  if (slot >= 0) {
+    c->kw_param[slot] = index;
+    if (slot == 0 || slot == 3) c->kw_param[slot == 0 ? 3 : 0] = index;
+    if (slot == 1 || slot == 4) c->kw_param[slot == 1 ? 4 : 1] = index;
+    return true;
+  }
+  if (kind != IDENT) {
+    diag_error(at, "a function parameter must be a name or x, y, z, u, v, t");
+    L->aborted = true;
+    return false;
+  }
+  value v = value_float(index);
+  v.kind = VAL_FNPARAM;
+  sym_local(ident_at(at), v, at);
+  return true;
+}
+
+/* `function` was just delivered: read its parameter list, if any, and
+ * open the scope in which the body's identifiers are its parameters. */
+static void begin_function(lang *L, srcloc at) {
+  if (L->n_fns == LANG_MAX_FN_NESTING) {
+    diag_error(at, "functions nested more than %d deep", LANG_MAX_FN_NESTING);
+    L->aborted = true;
+    return;
+  }
+  fn_ctx *c = &L->fns[L->n_fns++];
+  memset(c, 0, sizeof *c);
+  for (int i = 0; i < 6; i++) c->kw_param[i] = -1;
+  scope_push();
+  if (raw_peek(L, 0) != '(') {
+    c->kw_param[0] = c->kw_param[3] = 0;
+    c->kw_param[1] = c->kw_param[4] = 1;
+    c->kw_param[2] = 2;
+    c->n_params = c->n_locals = 3;
+    return;
+  }
+  top(L)->pos++;
+  for (;;) {
+    srcloc pat;
+    int k = raw_next(L, &pat);
+    if (c->n_params == FN_MAX_PARAMS) {
+      diag_error(pat, "a function takes at most %d parameters", FN_MAX_PARAMS);
+      L->aborted = true;
+      return;
+    }
+    if (!bind_param(L, c, k, pat, c->n_params)) return;
+    c->n_params++;
+    int sep = raw_next(L, &pat);
+    if (sep == ')') break;
+    if (sep != ',') {
+      diag_error(pat, "expected ',' or ')' in the function's parameters");
+      L->aborted = true;
+      return;
+    }
+  }
+  c->n_locals = c->n_params;
+}
+
+/* sum(VAR, ...) and prod(VAR, ...): VAR is one more local of the body. */
+static void bind_loop_variable(lang *L) {
+  fn_ctx *c = &L->fns[L->n_fns - 1];
+  if (raw_peek(L, 0) != '(' || raw_peek(L, 1) != IDENT) return;
+  if (c->n_locals == FN_MAX_LOCALS) return;
+  frame *f = top(L);
+  srcloc at = loc_of(f, f->pos + 1);
+  value v = value_float(c->n_locals++);
+  v.kind = VAL_FNPARAM;
+  sym_local(ident_at(at), v, at);
+}
+
+static void track_function_braces(lang *L, int kind) {
+  if (L->n_fns == 0) return;
+  fn_ctx *c = &L->fns[L->n_fns - 1];
+  if (c->closed) return;
+  if (kind == '{') c->brace_depth++;
+  if (kind == '}' && --c->brace_depth == 0) c->closed = true;
+}
+
+void source_settle(lang *L) {
+  while (L->n_fns && L->fns[L->n_fns - 1].closed) {
+    L->n_fns--;
+    scope_pop();
+  }
+}
+
 /* ---- Delivery -------------------------------------------------------- */
 
 /* A declaration-like directive in the frame where a #declare value is
@@ -915,6 +1019,8 @@ static int id_token(value_kind k) {
   case VAL_TRANSFORM: return TRANSFORM_ID;
   case VAL_CAMERA: return CAMERA_ID;
   case VAL_ARRAY: return ARRAY_ID;
+  case VAL_FUNCTION: return FUNCTION_ID;
+  case VAL_FNPARAM: return FNPARAM_ID;
   default: return MACRO_ID;
   }
 }
@@ -982,6 +1088,7 @@ int source_next(lang *L, void *lvalp, srcloc *loc) {
     *loc = s->last;
     return t;
   }
+  source_settle(L);
   for (;;) {
     if (L->aborted || diag_too_many() || s->n_frames == 0) return 0;
     frame *f = top(L);
@@ -999,7 +1106,15 @@ int source_next(lang *L, void *lvalp, srcloc *loc) {
       continue;
     }
     track_array_sizes(L, kind);
+    track_function_braces(L, kind);
     switch (kind) {
+    case K_FUNCTION:
+      begin_function(L, *loc);
+      return kind;
+    case K_SUM:
+    case K_PROD:
+      if (L->n_fns) bind_loop_variable(L);
+      return kind;
     case '{':
       if (L->n_open_braces == L->cap_open_braces) {
         L->cap_open_braces = L->cap_open_braces ? L->cap_open_braces * 2 : 64;

@@ -79,5 +79,8 @@ void source_push_file(struct lang *L, srcfile *f, srcloc from, bool scoped);
 int source_next(struct lang *L, void *lval, srcloc *loc);
 /* Where the token source is now (for messages about the next token). */
 srcloc source_here(struct lang *L);
+/* Ends the function bodies whose last '}' has been read (their parameter
+ * scopes close); done before any token after them is read or bound. */
+void source_settle(struct lang *L);
 
 #endif

@@ -28,6 +28,8 @@
   X(TRANSFORM, "transform")                                                   \
   X(CAMERA, "camera")                                                         \
   X(ARRAY, "array")                                                           \
+  X(FUNCTION, "function")                                                     \
+  X(FNPARAM, "function parameter")                                            \
   X(MACRO, "macro")
 
 typedef enum value_kind {
@@ -44,6 +46,7 @@ typedef struct vstring {
 } vstring;
 
 struct macro_def;
+struct fn_code;
 
 /* An array of up to five dimensions, stored flat in row-major order.  An
  * element of kind VAL_NONE has not been given a value yet. */
@@ -70,6 +73,7 @@ typedef struct value {
     const camera *cam;
     const struct macro_def *macro;
     varray *arr;
+    const struct fn_code *fn;
   } u;
 } value;
 

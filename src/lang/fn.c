@@ -1,0 +1,265 @@
+#include "lang/fn.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Two floats are equal in a function when closer than this (POV-Ray's
+ * EPSILON, as for float expressions). */
+#define FN_EPSILON 1e-10
+
+static const double DEG = 3.14159265358979323846 / 180.0;
+
+fn_node *fn_node_const(arena *a, double d, srcloc at) {
+  fn_node *n = ARENA_NEW(a, fn_node);
+  n->op = FN_CONST;
+  n->d = d;
+  n->loc = at;
+  return n;
+}
+
+fn_node *fn_node_local(arena *a, int index, srcloc at) {
+  fn_node *n = ARENA_NEW(a, fn_node);
+  n->op = FN_LOCAL;
+  n->a = (uint16_t)index;
+  n->loc = at;
+  return n;
+}
+
+fn_node *fn_node_op(arena *a, fn_op op, int arg, srcloc at, int n_kids,
+                    fn_node *const *kids) {
+  fn_node *n = ARENA_NEW(a, fn_node);
+  n->op = (uint8_t)op;
+  n->a = (uint16_t)arg;
+  n->loc = at;
+  n->n_kids = n_kids;
+  n->kids = arena_dup(a, kids, sizeof *kids * (size_t)(n_kids ? n_kids : 1));
+  return n;
+}
+
+double fn_math1(fn_math m, double x) {
+  switch (m) {
+  case FM_ABS: return fabs(x);
+  case FM_ACOS: return acos(x);
+  case FM_ACOSH: return acosh(x);
+  case FM_ASIN: return asin(x);
+  case FM_ASINH: return asinh(x);
+  case FM_ATAN: return atan(x);
+  case FM_ATANH: return atanh(x);
+  case FM_CEIL: return ceil(x);
+  case FM_COS: return cos(x);
+  case FM_COSH: return cosh(x);
+  case FM_DEGREES: return x / DEG;
+  case FM_EXP: return exp(x);
+  case FM_FLOOR: return floor(x);
+  case FM_INT: return trunc(x);
+  case FM_LN: return log(x);
+  case FM_LOG: return log10(x);
+  case FM_RADIANS: return x * DEG;
+  case FM_SIN: return sin(x);
+  case FM_SINH: return sinh(x);
+  case FM_SQRT: return sqrt(x);
+  case FM_TAN: return tan(x);
+  case FM_TANH: return tanh(x);
+  default: return 0;
+  }
+}
+
+double fn_math2(fn_math m, double x, double y) {
+  switch (m) {
+  case FM_ATAN2: return atan2(x, y);
+  case FM_MOD: return fmod(x, y);
+  case FM_POW: return pow(x, y);
+  case FM_DIV: return trunc(x / y);
+  default: return 0;
+  }
+}
+
+/* ---- Compilation ----------------------------------------------------- */
+
+typedef struct emitter {
+  arena *mem;
+  fn_insn *code;
+  uint32_t n, cap;
+  int depth, max_depth;
+} emitter;
+
+static uint32_t emit(emitter *e, fn_op op, int a, double d, const fn_code *fn,
+                     int pops, int pushes) {
+  if (e->n == e->cap) {
+    e->cap = e->cap ? e->cap * 2 : 32;
+    e->code = xrealloc(e->code, e->cap * sizeof *e->code);
+  }
+  fn_insn *i = &e->code[e->n];
+  memset(i, 0, sizeof *i);
+  i->op = (uint8_t)op;
+  i->a = (uint16_t)a;
+  i->d = d;
+  i->fn = fn;
+  e->depth += pushes - pops;
+  if (e->depth > e->max_depth) e->max_depth = e->depth;
+  return e->n++;
+}
+
+static bool is_const(const fn_node *n) {
+  return n->op == FN_CONST;
+}
+
+static double eval_op(fn_op op, int a, const double *v, int n) {
+  switch (op) {
+  case FN_NEG: return -v[0];
+  case FN_ADD: return v[0] + v[1];
+  case FN_SUB: return v[0] - v[1];
+  case FN_MUL: return v[0] * v[1];
+  case FN_DIV: return v[0] / v[1];
+  case FN_LT: return v[0] < v[1];
+  case FN_LE: return v[0] <= v[1];
+  case FN_EQ: return fabs(v[0] - v[1]) < FN_EPSILON;
+  case FN_NE: return fabs(v[0] - v[1]) >= FN_EPSILON;
+  case FN_GE: return v[0] >= v[1];
+  case FN_GT: return v[0] > v[1];
+  case FN_AND: return fabs(v[0]) >= FN_EPSILON && fabs(v[1]) >= FN_EPSILON;
+  case FN_OR: return fabs(v[0]) >= FN_EPSILON || fabs(v[1]) >= FN_EPSILON;
+  case FN_MATH1: return fn_math1((fn_math)a, v[0]);
+  case FN_MATH2: return fn_math2((fn_math)a, v[0], v[1]);
+  case FN_MIN:
+  case FN_MAX: {
+    double r = v[0];
+    for (int i = 1; i < n; i++) r = op == FN_MIN ? fmin(r, v[i]) : fmax(r, v[i]);
+    return r;
+  }
+  case FN_SELECT3: return v[0] < 0 ? v[1] : v[2];
+  case FN_SELECT4: return v[0] < 0 ? v[1] : v[0] == 0 ? v[2] : v[3];
+  default: return 0;
+  }
+}
+
+static void compile(emitter *e, const fn_node *n);
+
+/* Operators whose operands are all constants are evaluated now. */
+static bool fold(emitter *e, const fn_node *n) {
+  if (n->op == FN_CALL || n->op == FN_SUM || n->op == FN_PROD ||
+      n->op == FN_LOCAL || n->n_kids == 0 || n->n_kids > 16)
+    return false;
+  double v[16];
+  for (int i = 0; i < n->n_kids; i++) {
+    if (!is_const(n->kids[i])) return false;
+    v[i] = n->kids[i]->d;
+  }
+  emit(e, FN_CONST, 0, eval_op((fn_op)n->op, n->a, v, n->n_kids), NULL, 0, 1);
+  return true;
+}
+
+static void compile(emitter *e, const fn_node *n) {
+  switch ((fn_op)n->op) {
+  case FN_CONST: emit(e, FN_CONST, 0, n->d, NULL, 0, 1); return;
+  case FN_LOCAL: emit(e, FN_LOCAL, n->a, 0, NULL, 0, 1); return;
+  case FN_SUM:
+  case FN_PROD: {
+    /* kids: first, last, body; the body runs once per value of the
+     * variable, its code inline after the loop instruction */
+    compile(e, n->kids[0]);
+    compile(e, n->kids[1]);
+    uint32_t loop = emit(e, (fn_op)n->op, n->a, 0, NULL, 2, 1);
+    int saved = e->depth;
+    compile(e, n->kids[2]);
+    e->depth = saved;
+    e->code[loop].b = e->n - loop - 1;
+    return;
+  }
+  default: break;
+  }
+  /* constant folding first: fold() emits the result if it can */
+  if (fold(e, n)) return;
+  for (int i = 0; i < n->n_kids; i++) compile(e, n->kids[i]);
+  emit(e, (fn_op)n->op, n->a, 0, n->fn, n->n_kids, 1);
+}
+
+const fn_code *fn_compile(arena *mem, const fn_node *body, int n_params,
+                          int n_locals, srcloc at) {
+  emitter e = {mem, NULL, 0, 0, 0, 0};
+  compile(&e, body);
+  if (e.max_depth >= FN_STACK) {
+    free(e.code);
+    return NULL;
+  }
+  fn_code *f = ARENA_NEW(mem, fn_code);
+  f->n_params = n_params;
+  f->n_locals = n_locals;
+  f->max_stack = e.max_depth + 1;
+  f->n = e.n;
+  f->code = arena_dup(mem, e.code, e.n * sizeof *e.code);
+  f->loc = at;
+  free(e.code);
+  return f;
+}
+
+/* ---- Evaluation ------------------------------------------------------ */
+
+static double run(const fn_insn *code, uint32_t n, double *locals, int depth);
+static double fn_eval_depth(const fn_code *f, const double *args, int depth);
+
+/* The evaluation stack lives on the C stack; fn_compile refuses bodies
+ * that would need more than FN_STACK entries. */
+static double run(const fn_insn *code, uint32_t n, double *locals, int depth) {
+  double st[FN_STACK];
+  int sp = 0;
+  for (uint32_t pc = 0; pc < n; pc++) {
+    const fn_insn *i = &code[pc];
+    switch ((fn_op)i->op) {
+    case FN_CONST: st[sp++] = i->d; break;
+    case FN_LOCAL: st[sp++] = locals[i->a]; break;
+    case FN_NEG: st[sp - 1] = -st[sp - 1]; break;
+    case FN_ADD: sp--, st[sp - 1] += st[sp]; break;
+    case FN_SUB: sp--, st[sp - 1] -= st[sp]; break;
+    case FN_MUL: sp--, st[sp - 1] *= st[sp]; break;
+    case FN_DIV: sp--, st[sp - 1] /= st[sp]; break;
+    case FN_MATH1: st[sp - 1] = fn_math1((fn_math)i->a, st[sp - 1]); break;
+    case FN_CALL: {
+      const fn_code *f = i->fn;
+      sp -= f->n_params;
+      st[sp] = fn_eval_depth(f, st + sp, depth + 1);
+      sp++;
+      break;
+    }
+    case FN_SUM:
+    case FN_PROD: {
+      sp -= 2;
+      double first = st[sp], last = st[sp + 1];
+      double acc = i->op == FN_SUM ? 0 : 1;
+      for (double v = first; v <= last; v += 1) {
+        locals[i->a] = v;
+        double x = run(code + pc + 1, i->b, locals, depth);
+        acc = i->op == FN_SUM ? acc + x : acc * x;
+      }
+      st[sp++] = acc;
+      pc += i->b;
+      break;
+    }
+    default: {
+      int k = i->op == FN_MIN || i->op == FN_MAX ? i->a
+              : i->op == FN_SELECT3              ? 3
+              : i->op == FN_SELECT4              ? 4
+              : i->op == FN_MATH2                ? 2
+                                                 : 2;
+      sp -= k;
+      st[sp] = eval_op((fn_op)i->op, i->a, st + sp, k);
+      sp++;
+      break;
+    }
+    }
+  }
+  return sp ? st[sp - 1] : 0;
+}
+
+static double fn_eval_depth(const fn_code *f, const double *args, int depth) {
+  if (depth > FN_MAX_DEPTH) return 0;
+  double locals[FN_MAX_LOCALS];
+  memcpy(locals, args, sizeof *args * (size_t)f->n_params);
+  for (int i = f->n_params; i < f->n_locals; i++) locals[i] = 0;
+  return run(f->code, f->n, locals, depth);
+}
+
+double fn_eval(const fn_code *f, const double *args) {
+  return fn_eval_depth(f, args, 0);
+}
