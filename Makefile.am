@@ -46,6 +46,7 @@ libscry_a_SOURCES = \
 	src/lang/expr.c src/lang/expr.h src/lang/source.c src/lang/source.h \
 	src/lang/eval.c src/lang/eval.h src/lang/lang.c src/lang/lang.h \
 	src/lang/fn.c src/lang/fn.h src/lang/fnparse.c src/lang/fnparse.h \
+	src/lang/fileio.c src/lang/fileio.h \
 	src/scene/colour.h src/scene/scene.c src/scene/scene.h \
 	src/shapes/shape.h src/shapes/object.c src/shapes/sphere.c \
 	src/shapes/plane.c src/shapes/box.c src/shapes/csg.c \

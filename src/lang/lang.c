@@ -9,6 +9,7 @@
 
 #include "lang/eval.h"
 #include "lang/expr.h"
+#include "lang/fileio.h"
 #include "lang/srcfile.h"
 #include "lang/symtab.h"
 #include "parser.h"
@@ -92,6 +93,9 @@ static void run(parse_job *job) {
   L.parses[0].start = START_SCENE;
   parser_run(&L);
   eval_finish_scene(&L);
+  for (int i = 0; i < L.n_files; i++)
+    if (L.files[i]->fp) fclose(L.files[i]->fp);
+  free(L.files);
   source_free(&L);
   symtab_reset();
   expr_random_reset();

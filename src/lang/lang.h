@@ -31,6 +31,9 @@ typedef struct lang_options {
   int image_width, image_height;
   bool dump_ast;
   FILE *dump_out;
+  /* folders #fopen may use besides the scene's and the current one */
+  const char **io_paths;
+  int n_io_paths;
   FILE *debug_out; /* #debug; stderr unless a test redirects it */
 } lang_options;
 
@@ -90,6 +93,9 @@ typedef struct lang {
   finish *default_finish;
   const pigment *default_pigment;
   texture *default_texture; /* made from the two above when first needed */
+  /* files opened by #fopen, closed when the parse ends */
+  struct vfile **files;
+  int n_files;
   /* function bodies being read, innermost last */
   fn_ctx fns[LANG_MAX_FN_NESTING];
   int n_fns;

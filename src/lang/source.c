@@ -10,6 +10,7 @@
 
 #include "lang/expr.h"
 #include "lang/fn.h"
+#include "lang/fileio.h"
 #include "lang/lang.h"
 #include "lang/lex.h"
 #include "parser.h"
@@ -662,6 +663,200 @@ static void do_message(lang *L, int kind, srcloc at) {
   }
 }
 
+/* ---- File input and output ------------------------------------------- */
+
+static vfile *file_of(lang *L, const char *directive, srcloc *at) {
+  sym_id s;
+  if (!expect_ident(L, directive, &s, at)) return NULL;
+  binding *b = sym_lookup(s);
+  if (!b || b->val.kind != VAL_FILE || !b->val.u.file->fp) {
+    diag_error(*at, "%s: %s is not an open file", directive, sym_name(s));
+    L->aborted = true;
+    return NULL;
+  }
+  return b->val.u.file;
+}
+
+static void close_file(lang *L, vfile *f, sym_id handle) {
+  if (f->fp) fclose(f->fp);
+  f->fp = NULL;
+  sym_undef(handle);
+  (void)L;
+}
+
+/* #fopen HANDLE "name" read | write | append */
+static void do_fopen(lang *L, srcloc at) {
+  sym_id s;
+  srcloc nat;
+  if (!expect_ident(L, "#fopen", &s, &nat)) return;
+  value name;
+  if (!lang_parse_nested(L, START_STRING, &name, NULL)) return;
+  srcloc mat;
+  int mode = raw_next(L, &mat);
+  if (mode != K_READ && mode != K_WRITE && mode != K_APPEND) {
+    diag_error(mat, "#fopen needs read, write or append after the file name");
+    L->aborted = true;
+    return;
+  }
+  const char *path = name.u.str->s;
+  const char *dirs[66];
+  int n = 0;
+  dirs[n++] = L->src.scene_dir ? L->src.scene_dir : ".";
+  dirs[n++] = ".";
+  for (int i = 0; i < L->opt->n_io_paths && n < 66; i++) dirs[n++] = L->opt->io_paths[i];
+  if (!fileio_allowed(path, dirs, n)) {
+    diag_error(at, "#fopen \"%s\": scenes may use files only in their own "
+               "folder and the current one (allow more with --io-path)", path);
+    L->aborted = true;
+    return;
+  }
+  FILE *fp = fopen(path, mode == K_READ ? "r" : mode == K_WRITE ? "w" : "a");
+  if (!fp) {
+    diag_error(at, "#fopen: cannot open \"%s\": %s", path, strerror(errno));
+    L->aborted = true;
+    return;
+  }
+  vfile *f = ARENA_NEW(L->mem, vfile);
+  f->fp = fp;
+  f->path = arena_strndup(L->mem, path, strlen(path));
+  f->mode = mode == K_READ ? VFILE_READ : mode == K_WRITE ? VFILE_WRITE : VFILE_APPEND;
+  f->line = 1;
+  L->files = xrealloc(L->files, (size_t)(L->n_files + 1) * sizeof *L->files);
+  L->files[L->n_files++] = f;
+  value v = {.kind = VAL_FILE};
+  v.u.file = f;
+  sym_declare(s, v, nat);
+}
+
+static void do_fclose(lang *L, srcloc at) {
+  (void)at;
+  srcloc nat;
+  vfile *f = file_of(L, "#fclose", &nat);
+  if (f) close_file(L, f, ident_at(nat));
+}
+
+/* Stores a value read into NAME: a new name becomes global; an existing
+ * one keeps its place but not a different kind. */
+static bool store_read(lang *L, sym_id s, value v, srcloc at) {
+  binding *b = sym_lookup(s);
+  if (!b) {
+    sym_declare(s, v, at);
+    return true;
+  }
+  if (b->val.kind != v.kind) {
+    diag_error(at, "#read: %s is a %s, but the file holds a %s", sym_name(s),
+               value_kind_name((value_kind)b->val.kind),
+               value_kind_name((value_kind)v.kind));
+    L->aborted = true;
+    return false;
+  }
+  b->val = v;
+  return true;
+}
+
+/* #read (HANDLE, NAME [, NAME]...) */
+static void do_read(lang *L, srcloc at) {
+  if (!expect_raw(L, '(', "'(' after #read")) return;
+  srcloc hat;
+  vfile *f = file_of(L, "#read", &hat);
+  if (!f) return;
+  sym_id handle = ident_at(hat);
+  if (f->mode != VFILE_READ) {
+    diag_error(hat, "#read: %s was opened for writing", sym_name(handle));
+    L->aborted = true;
+    return;
+  }
+  for (;;) {
+    srcloc sat;
+    int sep = raw_next(L, &sat);
+    if (sep == ')') break;
+    if (sep != ',') {
+      diag_error(sat, "expected ',' or ')' in #read");
+      L->aborted = true;
+      return;
+    }
+    sym_id var;
+    srcloc vat;
+    if (!expect_ident(L, "#read", &var, &vat)) return;
+    if (!f->fp) continue; /* the end came: the rest stay as they are */
+    value v;
+    char err[128];
+    read_result r = fileio_read(L, f, &v, err, sizeof err);
+    if (r == READ_BAD) {
+      diag_error(at, "#read: %s:%d: %s", f->path, f->line, err);
+      L->aborted = true;
+      return;
+    }
+    if (r == READ_END) {
+      close_file(L, f, handle);
+      continue;
+    }
+    if (!store_read(L, var, v, vat)) return;
+  }
+  /* POV-Ray closes the file as soon as nothing is left, so that
+   * #while (defined(F)) loops stop after the last item */
+  if (f->fp && fileio_at_end(f)) close_file(L, f, handle);
+}
+
+/* Binary word types of #write (reference 3.3.2.3.4). */
+static bool binary_kind(int k) {
+  return k == K_UINT8 || k == K_SINT8 || k == K_UINT16BE || k == K_UINT16LE ||
+         k == K_SINT16BE || k == K_SINT16LE || k == K_SINT32BE || k == K_SINT32LE;
+}
+
+static void write_binary(FILE *fp, int kind, double v) {
+  double lo, hi;
+  int bytes;
+  bool big = kind == K_UINT16BE || kind == K_SINT16BE || kind == K_SINT32BE;
+  switch (kind) {
+  case K_UINT8: lo = 0, hi = 255, bytes = 1; break;
+  case K_SINT8: lo = -128, hi = 127, bytes = 1; break;
+  case K_UINT16BE: case K_UINT16LE: lo = 0, hi = 65535, bytes = 2; break;
+  case K_SINT16BE: case K_SINT16LE: lo = -32768, hi = 32767, bytes = 2; break;
+  default: lo = -2147483648.0, hi = 2147483647.0, bytes = 4; break;
+  }
+  double r = floor(v + 0.5);
+  if (r < lo) r = lo;
+  if (r > hi) r = hi;
+  uint32_t u = (uint32_t)(int64_t)r;
+  for (int i = 0; i < bytes; i++) {
+    int shift = big ? 8 * (bytes - 1 - i) : 8 * i;
+    fputc((int)((u >> shift) & 0xff), fp);
+  }
+}
+
+/* #write (HANDLE, [WORD_TYPE] ITEM [, ITEM]...) */
+static void do_write(lang *L, srcloc at) {
+  (void)at;
+  if (!expect_raw(L, '(', "'(' after #write")) return;
+  srcloc hat;
+  vfile *f = file_of(L, "#write", &hat);
+  if (!f) return;
+  if (f->mode == VFILE_READ) {
+    diag_error(hat, "#write: %s was opened for reading", sym_name(ident_at(hat)));
+    L->aborted = true;
+    return;
+  }
+  if (!expect_raw(L, ',', "',' after the file in #write")) return;
+  int binary = 0;
+  for (;;) {
+    if (binary_kind(raw_peek(L, 0))) {
+      srcloc bat;
+      binary = raw_next(L, &bat);
+    }
+    value v;
+    int term;
+    if (!lang_parse_nested(L, START_ARG, &v, &term)) return;
+    if (binary && v.kind == VAL_FLOAT)
+      write_binary(f->fp, binary, v.u.v[0]);
+    else if (binary && value_is_numeric(&v))
+      for (int i = 0; i < v.dim; i++) write_binary(f->fp, binary, v.u.v[i]);
+    else
+      fileio_write(f, &v);
+    if (term == ')') break;
+  }
+}
+
 /* ---- Include --------------------------------------------------------- */
 
 static bool readable(const char *path) {
@@ -996,6 +1191,10 @@ static void directive(lang *L, int kind, srcloc at) {
   case D_RANGE: do_case(L, kind, at); return;
   case D_BREAK: do_break(L, at); return;
   case D_DEFAULT: do_default(L, at); return;
+  case D_FOPEN: do_fopen(L, at); return;
+  case D_FCLOSE: do_fclose(L, at); return;
+  case D_READ: do_read(L, at); return;
+  case D_WRITE: do_write(L, at); return;
   case D_DEBUG:
   case D_WARNING:
   case D_ERROR: do_message(L, kind, at); return;

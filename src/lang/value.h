@@ -30,6 +30,7 @@
   X(ARRAY, "array")                                                           \
   X(FUNCTION, "function")                                                     \
   X(FNPARAM, "function parameter")                                            \
+  X(FILE, "file")                                                             \
   X(MACRO, "macro")
 
 typedef enum value_kind {
@@ -47,6 +48,7 @@ typedef struct vstring {
 
 struct macro_def;
 struct fn_code;
+struct vfile;
 
 /* An array of up to five dimensions, stored flat in row-major order.  An
  * element of kind VAL_NONE has not been given a value yet. */
@@ -74,6 +76,7 @@ typedef struct value {
     const struct macro_def *macro;
     varray *arr;
     const struct fn_code *fn;
+    struct vfile *file;
   } u;
 } value;
 
