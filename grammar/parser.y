@@ -833,6 +833,15 @@ primary:
 | K_DIMENSIONS '(' ARRAY_ID ')'  { $$ = value_float($3.u.arr->ndims); }
 | K_DIMENSION_SIZE '(' ARRAY_ID ',' expr ')'
     { $$ = eval_dimension_size(L, $3, $5, @5); }
+| K_INSIDE '(' OBJECT_ID ',' expr ')'   { $$ = eval_inside(L, $3, $5, @5); }
+| K_MIN_EXTENT '(' OBJECT_ID ')'        { $$ = eval_extent(L, $3, false, @3); }
+| K_MAX_EXTENT '(' OBJECT_ID ')'        { $$ = eval_extent(L, $3, true, @3); }
+| K_TRACE '(' OBJECT_ID ',' expr ',' expr ')'
+    { $$ = eval_trace(L, $3, $5, $7, NULL, @1); }
+| K_TRACE '(' OBJECT_ID ',' expr ',' expr ',' IDENT ')'
+    { $$ = eval_trace(L, $3, $5, $7, &$9, @1); }
+| K_TRACE '(' OBJECT_ID ',' expr ',' expr ',' NUM_ID ')'
+    { sym_id s = L->last_ident; $$ = eval_trace(L, $3, $5, $7, &s, @1); }
 ;
 
 /* defined(NAME): an identifier of any kind is defined; an undeclared one
@@ -1014,6 +1023,7 @@ f_arg_list:
 string:
   STRING
 | STRING_ID
+| K_INPUT_FILE_NAME           { $$ = eval_input_file_name(L); }
 | str_fn '(' args ')'         { $$ = expr_call(L, $1, @1, $3); }
 ;
 

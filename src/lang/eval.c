@@ -639,6 +639,53 @@ value eval_dimension_size(lang *L, value array, value dim, srcloc at) {
   return value_float(a->dims[i - 1]);
 }
 
+/* ---- Object queries -------------------------------------------------- */
+
+/* POV-Ray's extent of an unbounded object (BOUND_HUGE / 2). */
+#define UNBOUNDED_EXTENT 1e10
+/* trace() starts its ray here, as POV-Ray's does, so that a surface at the
+ * start point is not found. */
+#define TRACE_MIN_DEPTH 1e-4
+#define TRACE_MAX_DEPTH 1e7
+
+value eval_inside(lang *L, value obj, value p, srcloc at) {
+  vec3 q = expr_get_vec3(L, &p, at, "the point");
+  const object *o = obj.u.obj;
+  if (!o->ops) return value_float(0);
+  return value_float(object_inside(o, q));
+}
+
+value eval_extent(lang *L, value obj, bool max, srcloc at) {
+  (void)L, (void)at;
+  bbox b;
+  double e = max ? UNBOUNDED_EXTENT : -UNBOUNDED_EXTENT;
+  if (!obj.u.obj->ops || !object_bounds(obj.u.obj, &b)) return value_vec3(v3(e, e, e));
+  return value_vec3(max ? b.hi : b.lo);
+}
+
+value eval_trace(lang *L, value obj, value from, value dir,
+                 const uint32_t *normal_sym, srcloc at) {
+  vec3 o = expr_get_vec3(L, &from, at, "trace()'s start");
+  vec3 d = expr_get_vec3(L, &dir, at, "trace()'s direction");
+  vec3 point = v3(0, 0, 0), normal = v3(0, 0, 0);
+  const object *ob = obj.u.obj;
+  hit h;
+  ray r = {o, v3_norm(d)};
+  if (ob->ops && v3_len(d) > 0 &&
+      object_intersect(ob, &r, TRACE_MIN_DEPTH, TRACE_MAX_DEPTH, &h)) {
+    point = v3_madd(r.o, r.d, h.t);
+    normal = object_normal(h.obj, point, &h); /* outward, as POV-Ray's */
+  }
+  if (normal_sym) sym_declare(*normal_sym, value_vec3(normal), at);
+  return value_vec3(point);
+}
+
+value eval_input_file_name(lang *L) {
+  srcfile *f = srcfile_get(L->src.n_frames ? L->src.frames[0].file->id : 0);
+  const char *name = f ? f->name : "";
+  return value_string(L, name, strlen(name));
+}
+
 /* ---- Defaults -------------------------------------------------------- */
 
 void eval_default(lang *L, ast *node) {

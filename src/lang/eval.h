@@ -25,6 +25,13 @@ value eval_transform_value(struct lang *L, ast *node);
 /* array[N]...: a new array, filled from the initializer list if any. */
 value eval_array(struct lang *L, srcloc at, ast_list dims, ast *init);
 value eval_dimension_size(struct lang *L, value array, value dim, srcloc at);
+/* inside(O, P), min_extent(O), max_extent(O), trace(O, A, B [, N]) */
+value eval_inside(struct lang *L, value obj, value p, srcloc at);
+value eval_extent(struct lang *L, value obj, bool max, srcloc at);
+value eval_trace(struct lang *L, value obj, value from, value dir,
+                 const uint32_t *normal_sym, srcloc at);
+value eval_input_file_name(struct lang *L);
+
 /* #default { texture | pigment | finish } */
 void eval_default(struct lang *L, ast *node);
 

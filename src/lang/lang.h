@@ -15,6 +15,7 @@
 
 #include "lang/ast.h"
 #include "lang/source.h"
+#include "lang/symtab.h"
 #include "lang/value.h"
 #include "scene/scene.h"
 #include "util/arena.h"
@@ -99,6 +100,8 @@ typedef struct lang {
   /* function bodies being read, innermost last */
   fn_ctx fns[LANG_MAX_FN_NESTING];
   int n_fns;
+  /* the symbol of the last identifier delivered (for trace()'s normal) */
+  sym_id last_ident;
   /* the array element last delivered as UNDEFINED_ELEM, for messages */
   char undefined_elem[128];
 } lang;

@@ -1329,6 +1329,7 @@ int source_next(lang *L, void *lvalp, srcloc *loc) {
     case STRING: return deliver_string(L, f->file, *loc, lval);
     case IDENT: {
       sym_id sym = ident_at(*loc);
+      L->last_ident = sym;
       binding *b = sym_lookup(sym);
       if (!b) {
         lval->sym = sym;
