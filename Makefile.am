@@ -50,6 +50,7 @@ libscry_a_SOURCES = \
 	src/scene/colour.h src/scene/scene.c src/scene/scene.h \
 	src/shapes/shape.h src/shapes/object.c src/shapes/sphere.c \
 	src/shapes/plane.c src/shapes/box.c src/shapes/csg.c \
+	src/shapes/cone.c src/shapes/disc.c src/shapes/quadric.c \
 	src/accel/bvh.c src/accel/bvh.h \
 	src/render/stats.c src/render/stats.h src/render/world.c \
 	src/render/world.h src/render/camera.c src/render/camera.h \

@@ -472,6 +472,21 @@ shape:
     { $$ = ast_block(L, K_PLANE, @1, 2, V2($3, $5), L2(@3, @5), $6); }
 | K_BOX '{' expr opt_comma expr object_mods '}'
     { $$ = ast_block(L, K_BOX, @1, 2, V2($3, $5), L2(@3, @5), $6); }
+| K_CYLINDER '{' expr opt_comma expr opt_comma expr object_mods '}'
+    { $$ = ast_block(L, K_CYLINDER, @1, 3, (value[]){$3, $5, $7},
+                     (srcloc[]){@3, @5, @7}, $8); }
+| K_CONE '{' expr opt_comma expr opt_comma expr opt_comma expr object_mods '}'
+    { $$ = ast_block(L, K_CONE, @1, 4, (value[]){$3, $5, $7, $9},
+                     (srcloc[]){@3, @5, @7, @9}, $10); }
+| K_DISC '{' expr opt_comma expr opt_comma expr object_mods '}'
+    { $$ = ast_block(L, K_DISC, @1, 3, (value[]){$3, $5, $7},
+                     (srcloc[]){@3, @5, @7}, $8); }
+| K_DISC '{' expr opt_comma expr opt_comma expr opt_comma expr object_mods '}'
+    { $$ = ast_block(L, K_DISC, @1, 4, (value[]){$3, $5, $7, $9},
+                     (srcloc[]){@3, @5, @7, @9}, $10); }
+| K_QUADRIC '{' expr opt_comma expr opt_comma expr opt_comma expr object_mods '}'
+    { $$ = ast_block(L, K_QUADRIC, @1, 4, (value[]){$3, $5, $7, $9},
+                     (srcloc[]){@3, @5, @7, @9}, $10); }
 ;
 
 /* POV-Ray reads a CSG's children first, then its modifiers. */
@@ -522,6 +537,8 @@ object_mod:
 | finish
 | interior
 | K_NO_SHADOW                 { $$ = ast_new(L, K_NO_SHADOW, @1, 0, NULL, NULL); }
+| K_OPEN                      { $$ = ast_new(L, K_OPEN, @1, 0, NULL, NULL); }
+| K_STURM opt_num             { $$ = ast_new(L, K_STURM, @1, 1, V1($2), L1(@1)); }
 | K_HOLLOW opt_num            { $$ = ast_new(L, K_HOLLOW, @1, 1, V1($2), L1(@1)); }
 ;
 

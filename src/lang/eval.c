@@ -269,7 +269,7 @@ value eval_interior_value(lang *L, ast *node) {
 static bool is_object_node(const ast *n) {
   switch (n->kind) {
   case K_SPHERE: case K_PLANE: case K_BOX: case K_UNION: case K_OBJECT:
-  case K_LIGHT_SOURCE:
+  case K_LIGHT_SOURCE: case K_CYLINDER: case K_CONE: case K_DISC: case K_QUADRIC:
     return true;
   }
   return false;
@@ -314,6 +314,14 @@ static void eval_object_mod(lang *L, object *o, ast *it) {
   }
   case K_INTERIOR: o->interior = (interior *)eval_interior(L, it, o->interior); return;
   case K_NO_SHADOW: o->flags |= OBJ_NO_SHADOW; return;
+  case K_OPEN:
+    if (!shape_set_open(o))
+      diag_warning(it->loc, "'open' has no effect on this object");
+    return;
+  case K_STURM:
+    if (!shape_set_sturm(o, expr_truth(item_float(L, it))))
+      diag_warning(it->loc, "'sturm' has no effect on this object");
+    return;
   case K_HOLLOW:
     o->flags |= OBJ_HOLLOW_SET;
     if (expr_truth(item_float(L, it)))
@@ -356,6 +364,27 @@ static object *eval_light(lang *L, ast *node) {
 
 static object *eval_object(lang *L, ast *node);
 
+/* cylinder { BASE, CAP, RADIUS } and cone { BASE, R1, CAP, R2 } */
+static object *eval_cone(lang *L, ast *node) {
+  bool cyl = node->kind == K_CYLINDER;
+  const char *what = cyl ? "a cylinder" : "a cone";
+  char msg[64];
+  snprintf(msg, sizeof msg, "the base of %s", what);
+  vec3 base = expr_get_vec3(L, &node->v[0], node->vloc[0], msg);
+  int cap_i = cyl ? 1 : 2;
+  snprintf(msg, sizeof msg, "the cap of %s", what);
+  vec3 cap = expr_get_vec3(L, &node->v[cap_i], node->vloc[cap_i], msg);
+  snprintf(msg, sizeof msg, "a radius of %s", what);
+  double r1 = expr_get_float(L, &node->v[cyl ? 2 : 1], node->vloc[cyl ? 2 : 1], msg);
+  double r2 = cyl ? r1 : expr_get_float(L, &node->v[3], node->vloc[3], msg);
+  if (v3_len(v3_sub(cap, base)) < ZERO_LENGTH) {
+    diag_error(node->loc, "degenerate %s: its base and cap are the same point",
+               cyl ? "cylinder" : "cone");
+    cap = v3_add(base, v3(0, 1, 0));
+  }
+  return cone_new(L->mem, base, r1, cap, r2, cyl || r1 == r2);
+}
+
 static object *eval_shape(lang *L, ast *node) {
   switch (node->kind) {
   case K_SPHERE: {
@@ -376,6 +405,30 @@ static object *eval_shape(lang *L, ast *node) {
     vec3 a = expr_get_vec3(L, &node->v[0], node->vloc[0], "a corner of a box");
     vec3 b = expr_get_vec3(L, &node->v[1], node->vloc[1], "a corner of a box");
     return box_new(L->mem, a, b);
+  }
+  case K_CYLINDER:
+  case K_CONE: return eval_cone(L, node);
+  case K_DISC: {
+    vec3 c = expr_get_vec3(L, &node->v[0], node->vloc[0], "the centre of a disc");
+    vec3 n = expr_get_vec3(L, &node->v[1], node->vloc[1], "the normal of a disc");
+    double r = expr_get_float(L, &node->v[2], node->vloc[2], "the radius of a disc");
+    double hole = node->n > 3 ? expr_get_float(L, &node->v[3], node->vloc[3],
+                                               "the hole radius of a disc")
+                              : 0;
+    if (v3_len(n) < ZERO_LENGTH) {
+      diag_error(node->vloc[1], "the normal of a disc cannot be the zero vector");
+      n = v3(0, 1, 0);
+    }
+    return disc_new(L->mem, c, n, r, hole);
+  }
+  case K_QUADRIC: {
+    double c[10];
+    for (int i = 0; i < 3; i++) {
+      vec3 v = expr_get_vec3(L, &node->v[i], node->vloc[i], "quadric coefficients");
+      c[i * 3] = v.x, c[i * 3 + 1] = v.y, c[i * 3 + 2] = v.z;
+    }
+    c[9] = expr_get_float(L, &node->v[3], node->vloc[3], "the quadric's constant");
+    return quadric_new(L->mem, c);
   }
   }
   return NULL;

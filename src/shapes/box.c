@@ -16,10 +16,9 @@ typedef struct box {
 
 /* Slab method (Kay and Kajiya 1986): the ray is inside the box between the
  * largest entry and the smallest exit over the three slabs.  part records
- * the face: axis * 2 + (1 for the high side). */
-static bool box_intersect(const object *o, const ray *r, double tmin,
-                          double tmax, hit *h) {
-  const box *b = o->shape;
+ * the face: axis * 2 + (1 for the high side).  Returns false when the ray
+ * misses the box altogether. */
+static bool slabs(const box *b, const ray *r, hit cand[2]) {
   double t_in = -INFINITY, t_out = INFINITY;
   int face_in = -1, face_out = -1;
   for (int axis = 0; axis < 3; axis++) {
@@ -41,18 +40,32 @@ static bool box_intersect(const object *o, const ray *r, double tmin,
     if (t2 < t_out) t_out = t2, face_out = f2;
     if (t_in > t_out) return false;
   }
+  if (face_in < 0 || face_out < 0) return false; /* parallel to all slabs */
+  cand[0] = (hit){t_in, NULL, face_in};
+  cand[1] = (hit){t_out, NULL, face_out};
+  return true;
+}
+
+static bool box_intersect(const object *o, const ray *r, double tmin,
+                          double tmax, hit *h) {
+  hit cand[2];
+  if (!slabs(o->shape, r, cand)) return false;
   double lo = fmax(tmin, BOX_TOLERANCE);
-  if (t_in > lo && t_in < tmax) {
-    h->t = t_in;
-    h->part = face_in;
-    return true;
-  }
-  if (t_out > lo && t_out < tmax) {
-    h->t = t_out;
-    h->part = face_out;
-    return true;
+  for (int i = 0; i < 2; i++) {
+    if (cand[i].t > lo && cand[i].t < tmax) {
+      h->t = cand[i].t;
+      h->part = cand[i].part;
+      return true;
+    }
   }
   return false;
+}
+
+static int box_all_hits(const object *o, const ray *r, double tmin,
+                        double tmax, hit *out, int max) {
+  hit cand[2];
+  if (!slabs(o->shape, r, cand)) return 0;
+  return shape_emit_hits(cand, 2, fmax(tmin, BOX_TOLERANCE), tmax, out, max);
 }
 
 static bool box_inside(const object *o, vec3 p) {
@@ -95,8 +108,9 @@ static void *box_copy(arena *a, const void *shape) {
   return arena_dup(a, shape, sizeof(box));
 }
 
-const shape_ops box_ops = {SHAPE_BOX,  box_intersect, box_inside, box_normal,
-                           box_bounds, box_absorb,    box_copy};
+const shape_ops box_ops = {SHAPE_BOX,  box_intersect, box_all_hits,
+                           box_inside, box_normal,    box_bounds,
+                           box_absorb, box_copy};
 
 object *box_new(arena *a, vec3 c1, vec3 c2) {
   box *b = ARENA_NEW(a, box);

@@ -38,6 +38,20 @@ static bool union_intersect(const object *o, const ray *r, double tmin,
   return found;
 }
 
+static int union_all_hits(const object *o, const ray *r, double tmin,
+                          double tmax, hit *out, int max) {
+  hit cand[SHAPE_MAX_HITS * 2];
+  int n = 0;
+  for (uint32_t i = 0; i < o->n_kids; i++) {
+    const object *k = o->kids[i];
+    if (!k->ops) continue;
+    int room = (int)(sizeof cand / sizeof *cand) - n;
+    if (room <= 0) break;
+    n += object_all_hits(k, r, tmin, tmax, cand + n, room < max ? room : max);
+  }
+  return shape_emit_hits(cand, n, tmin, tmax, out, max);
+}
+
 static bool union_inside(const object *o, vec3 p) {
   for (uint32_t i = 0; i < o->n_kids; i++)
     if (o->kids[i]->ops && object_inside(o->kids[i], p)) return true;
@@ -61,6 +75,6 @@ static bool union_bounds(const object *o, bbox *b) {
   return true;
 }
 
-const shape_ops union_ops = {SHAPE_UNION,  union_intersect, union_inside,
-                             union_normal, union_bounds,    NULL,
-                             NULL};
+const shape_ops union_ops = {SHAPE_UNION,  union_intersect, union_all_hits,
+                             union_inside, union_normal,    union_bounds,
+                             NULL,         NULL};

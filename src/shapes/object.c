@@ -1,6 +1,8 @@
 /* Objects: a shape with its transform, texture and interior, or a CSG node
  * with children, or a light source.  This file carries rays into object
  * space and normals back out, so that shapes never see a transform. */
+#include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "shapes/shape.h"
@@ -10,6 +12,12 @@ const char *const shape_kind_names[SHAPE_KIND_COUNT] = {
     SHAPE_KINDS(SHAPE_NAME)
 #undef SHAPE_NAME
 };
+
+/* No shape takes sturm yet: the polynomial shapes come with the solvers. */
+bool shape_set_sturm(object *o, bool on) {
+  (void)o, (void)on;
+  return false;
+}
 
 object *object_new(arena *a, const shape_ops *ops, void *shape) {
   object *o = ARENA_NEW(a, object);
@@ -90,6 +98,54 @@ bool object_intersect(const object *o, const ray *r, double tmin, double tmax,
   }
   shape_count_test(o->ops->kind, found);
   return found;
+}
+
+int object_all_hits(const object *o, const ray *r, double tmin, double tmax,
+                    hit *out, int max) {
+  int n;
+  if (o->trans) {
+    ray local = {xform_inv_point(o->trans, r->o), xform_inv_dir(o->trans, r->d)};
+    n = o->ops->all_hits(o, &local, tmin, tmax, out, max);
+  } else {
+    n = o->ops->all_hits(o, r, tmin, tmax, out, max);
+  }
+  shape_count_test(o->ops->kind, n > 0);
+  /* CSG nodes name the child hit; a primitive's hits are its own */
+  for (int i = 0; i < n; i++)
+    if (!out[i].obj) out[i].obj = o;
+  return n;
+}
+
+/* A hit a hair past the previous one is the same surface found again;
+ * stepping searches start this far beyond it. */
+#define HIT_STEP 1e-9
+
+int shape_hits_by_stepping(const object *o, const ray *r, double tmin,
+                           double tmax, hit *out, int max) {
+  int n = 0;
+  while (n < max) {
+    out[n].obj = NULL;
+    if (!o->ops->intersect(o, r, tmin, tmax, &out[n])) break;
+    tmin = out[n].t + HIT_STEP * (1 + fabs(out[n].t));
+    n++;
+  }
+  return n;
+}
+
+static int by_t(const void *a, const void *b) {
+  double x = ((const hit *)a)->t, y = ((const hit *)b)->t;
+  return x < y ? -1 : x > y;
+}
+
+int shape_emit_hits(hit *cand, int n, double tmin, double tmax, hit *out,
+                    int max) {
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    if (cand[i].t > tmin && cand[i].t < tmax) cand[m++] = cand[i];
+  qsort(cand, (size_t)m, sizeof *cand, by_t);
+  if (m > max) m = max;
+  memcpy(out, cand, sizeof *cand * (size_t)m);
+  return m;
 }
 
 vec3 object_normal(const object *o, vec3 p, const hit *h) {

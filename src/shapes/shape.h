@@ -31,6 +31,10 @@ typedef struct hit {
   X(SPHERE, "Sphere")                                                         \
   X(PLANE, "Plane")                                                           \
   X(BOX, "Box")                                                               \
+  X(CYLINDER, "Cylinder")                                                     \
+  X(CONE, "Cone")                                                             \
+  X(DISC, "Disc")                                                             \
+  X(QUADRIC, "Quadric")                                                       \
   X(UNION, "CSG Union")
 
 typedef enum shape_kind {
@@ -48,6 +52,10 @@ typedef struct shape_ops {
    * for CSG nodes, which report the child hit). */
   bool (*intersect)(const object *o, const ray *r, double tmin, double tmax,
                     hit *h);
+  /* Every hit with tmin < t < tmax, ascending, at most max of them (for
+   * CSG and transparent shadows); returns how many. */
+  int (*all_hits)(const object *o, const ray *r, double tmin, double tmax,
+                  hit *out, int max);
   /* Is p (object space) inside the solid? */
   bool (*inside)(const object *o, vec3 p);
   /* Outward normal at p (object space), not necessarily of unit length. */
@@ -62,11 +70,26 @@ typedef struct shape_ops {
 } shape_ops;
 
 extern const shape_ops sphere_ops, plane_ops, box_ops, union_ops;
+extern const shape_ops cylinder_ops, cone_ops, disc_ops, quadric_ops;
+
+/* The largest number of hits one ray collects from one object for CSG; a
+ * ray crossing more surfaces than this in one object loses the farthest. */
+#define SHAPE_MAX_HITS 64
 
 /* Constructors: the evaluator's builders call these. */
 object *sphere_new(arena *a, vec3 centre, double radius);
 object *plane_new(arena *a, vec3 normal, double distance);
 object *box_new(arena *a, vec3 c1, vec3 c2);
+/* A cone whose radii are equal is a cylinder (and counted as one). */
+object *cone_new(arena *a, vec3 base, double r1, vec3 cap, double r2,
+                 bool cylinder);
+/* `open` on a cylinder or cone; false for shapes that have no caps. */
+bool shape_set_open(object *o);
+/* `sturm` on shapes solved by polynomials; false where it means nothing. */
+bool shape_set_sturm(object *o, bool on);
+object *disc_new(arena *a, vec3 centre, vec3 normal, double radius,
+                 double hole);
+object *quadric_new(arena *a, const double coef[10]);
 /* A CSG node; kids are added with csg_add (builders only). */
 object *csg_new(arena *a, const shape_ops *ops);
 void csg_add(arena *a, object *csg, object *kid);
@@ -79,6 +102,15 @@ void object_transform(arena *a, object *o, const xform *t);
 /* World-space operations (object.c). */
 bool object_intersect(const object *o, const ray *r, double tmin, double tmax,
                       hit *h);
+int object_all_hits(const object *o, const ray *r, double tmin, double tmax,
+                    hit *out, int max);
+/* A shape's all_hits built from its intersect: hit after hit, each search
+ * starting past the last (for shapes whose hits come out one by one). */
+int shape_hits_by_stepping(const object *o, const ray *r, double tmin,
+                           double tmax, hit *out, int max);
+/* Keeps the hits in (tmin, tmax), sorts them and writes at most max. */
+int shape_emit_hits(hit *cand, int n, double tmin, double tmax, hit *out,
+                    int max);
 vec3 object_normal(const object *o, vec3 p, const hit *h);
 bool object_inside(const object *o, vec3 p);
 /* World bounds; false for unbounded objects. */

@@ -38,6 +38,18 @@ static bool sphere_intersect(const object *o, const ray *r, double tmin,
   return false;
 }
 
+static int sphere_all_hits(const object *o, const ray *r, double tmin,
+                           double tmax, hit *out, int max) {
+  const sphere *s = o->shape;
+  vec3 oc = v3_sub(r->o, s->c);
+  double t[2];
+  int n = roots_quadratic(v3_dot(r->d, r->d), 2 * v3_dot(oc, r->d),
+                          v3_dot(oc, oc) - s->r * s->r, t);
+  hit cand[2];
+  for (int i = 0; i < n; i++) cand[i] = (hit){t[i], NULL, 0};
+  return shape_emit_hits(cand, n, fmax(tmin, SPHERE_TOLERANCE), tmax, out, max);
+}
+
 static bool sphere_inside(const object *o, vec3 p) {
   const sphere *s = o->shape;
   vec3 d = v3_sub(p, s->c);
@@ -77,9 +89,9 @@ static void *sphere_copy(arena *a, const void *shape) {
   return arena_dup(a, shape, sizeof(sphere));
 }
 
-const shape_ops sphere_ops = {SHAPE_SPHERE,  sphere_intersect, sphere_inside,
-                              sphere_normal, sphere_bounds,    sphere_absorb,
-                              sphere_copy};
+const shape_ops sphere_ops = {SHAPE_SPHERE,  sphere_intersect, sphere_all_hits,
+                              sphere_inside, sphere_normal,    sphere_bounds,
+                              sphere_absorb, sphere_copy};
 
 object *sphere_new(arena *a, vec3 centre, double radius) {
   sphere *s = ARENA_NEW(a, sphere);

@@ -1,0 +1,156 @@
+/* cone { base, r1, cap, r2 [open] } and cylinder { base, cap, r [open] }:
+ * a cylinder is a cone with equal radii.  Intersections are computed in
+ * the shape's own frame along its axis: the side is a quadratic in t, the
+ * end caps are discs. */
+#include <math.h>
+
+#include "math/roots.h"
+#include "shapes/shape.h"
+
+/* Hits closer than this to the ray origin are the surface the ray starts
+ * on: POV-Ray's tolerance for cones and cylinders, kept for parity. */
+#define CONE_TOLERANCE 1e-9
+/* Rays this close to parallel to the axis never meet a cap's plane from
+ * the side, and rays this close to parallel to a cylinder's side never
+ * meet it (the quadratic's leading coefficient vanishes). */
+#define CONE_PARALLEL 1e-12
+
+typedef struct cone {
+  vec3 base, axis; /* axis: unit, from base to cap */
+  double len, r1, r2;
+  bool open;
+} cone;
+
+enum { CONE_SIDE, CONE_BASE_CAP, CONE_TOP_CAP };
+
+/* Up to 4 candidate hits: two on the side, one on each cap. */
+static int candidates(const cone *c, const ray *r, hit cand[4]) {
+  vec3 p0 = v3_sub(r->o, c->base);
+  double h0 = v3_dot(p0, c->axis), hd = v3_dot(r->d, c->axis);
+  vec3 v0 = v3_madd(p0, c->axis, -h0), vd = v3_madd(r->d, c->axis, -hd);
+  double k = (c->r2 - c->r1) / c->len;
+  double rad0 = c->r1 + k * h0; /* radius at the origin's height */
+  int n = 0;
+  /* side: |v0 + t vd|^2 = (rad0 + k hd t)^2 */
+  double a = v3_dot(vd, vd) - k * k * hd * hd;
+  double b = 2 * (v3_dot(v0, vd) - k * hd * rad0);
+  double cc = v3_dot(v0, v0) - rad0 * rad0;
+  double t[2];
+  int m = fabs(a) > CONE_PARALLEL * v3_dot(r->d, r->d) ? roots_quadratic(a, b, cc, t)
+                                                     : roots_quadratic(0, b, cc, t);
+  for (int i = 0; i < m; i++) {
+    double h = h0 + t[i] * hd;
+    if (h >= 0 && h <= c->len && c->r1 + k * h >= 0) cand[n++] = (hit){t[i], NULL, CONE_SIDE};
+  }
+  if (c->open || fabs(hd) < CONE_PARALLEL) return n;
+  /* caps: the discs at heights 0 and len */
+  for (int cap = 0; cap < 2; cap++) {
+    double hc = cap ? c->len : 0, rc = cap ? c->r2 : c->r1;
+    double tc = (hc - h0) / hd;
+    vec3 v = v3_madd(v0, vd, tc);
+    if (v3_dot(v, v) <= rc * rc)
+      cand[n++] = (hit){tc, NULL, cap ? CONE_TOP_CAP : CONE_BASE_CAP};
+  }
+  return n;
+}
+
+static bool cone_intersect(const object *o, const ray *r, double tmin,
+                           double tmax, hit *h) {
+  hit cand[4];
+  int n = candidates(o->shape, r, cand);
+  double lo = fmax(tmin, CONE_TOLERANCE);
+  bool found = false;
+  for (int i = 0; i < n; i++) {
+    if (cand[i].t > lo && cand[i].t < tmax) {
+      tmax = cand[i].t;
+      h->t = cand[i].t;
+      h->part = cand[i].part;
+      found = true;
+    }
+  }
+  return found;
+}
+
+static int cone_all_hits(const object *o, const ray *r, double tmin,
+                         double tmax, hit *out, int max) {
+  hit cand[4];
+  int n = candidates(o->shape, r, cand);
+  return shape_emit_hits(cand, n, fmax(tmin, CONE_TOLERANCE), tmax, out, max);
+}
+
+static bool cone_inside(const object *o, vec3 p) {
+  const cone *c = o->shape;
+  vec3 q = v3_sub(p, c->base);
+  double h = v3_dot(q, c->axis);
+  if (h <= 0 || h >= c->len) return false;
+  double rad = c->r1 + (c->r2 - c->r1) * h / c->len;
+  vec3 v = v3_madd(q, c->axis, -h);
+  return v3_dot(v, v) < rad * rad;
+}
+
+static vec3 cone_normal(const object *o, vec3 p, const hit *h) {
+  const cone *c = o->shape;
+  if (h->part == CONE_BASE_CAP) return v3_neg(c->axis);
+  if (h->part == CONE_TOP_CAP) return c->axis;
+  /* the side: radial direction tilted by the slope of the radius */
+  vec3 q = v3_sub(p, c->base);
+  double hh = v3_dot(q, c->axis);
+  vec3 radial = v3_norm(v3_madd(q, c->axis, -hh));
+  double slope = (c->r1 - c->r2) / c->len;
+  return v3_madd(radial, c->axis, slope);
+}
+
+static bool cone_bounds(const object *o, bbox *b) {
+  const cone *c = o->shape;
+  vec3 cap = v3_madd(c->base, c->axis, c->len);
+  /* each end disc reaches r * sqrt(1 - a_i^2) along axis i */
+  double e[3] = {c->axis.x, c->axis.y, c->axis.z};
+  double s[3];
+  for (int i = 0; i < 3; i++) s[i] = sqrt(fmax(0, 1 - e[i] * e[i]));
+  vec3 d1 = v3_scale(v3(s[0], s[1], s[2]), c->r1);
+  vec3 d2 = v3_scale(v3(s[0], s[1], s[2]), c->r2);
+  b->lo = v3_min(v3_sub(c->base, d1), v3_sub(cap, d2));
+  b->hi = v3_max(v3_add(c->base, d1), v3_add(cap, d2));
+  return true;
+}
+
+static void *cone_copy(arena *a, const void *shape) {
+  return arena_dup(a, shape, sizeof(cone));
+}
+
+/* Translations fold into the base point. */
+static bool cone_absorb(object *o, const xform *t) {
+  const double(*m)[3] = t->fwd.m;
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      if (m[i][j] != (i == j)) return false;
+  cone *c = o->shape;
+  c->base = mat_point(&t->fwd, c->base);
+  return true;
+}
+
+const shape_ops cone_ops = {SHAPE_CONE,  cone_intersect, cone_all_hits,
+                            cone_inside, cone_normal,    cone_bounds,
+                            cone_absorb, cone_copy};
+const shape_ops cylinder_ops = {SHAPE_CYLINDER, cone_intersect, cone_all_hits,
+                                cone_inside,    cone_normal,    cone_bounds,
+                                cone_absorb,    cone_copy};
+
+/* The caller has checked that base and cap differ. */
+object *cone_new(arena *a, vec3 base, double r1, vec3 cap, double r2,
+                 bool cylinder) {
+  cone *c = ARENA_NEW(a, cone);
+  vec3 d = v3_sub(cap, base);
+  c->base = base;
+  c->len = v3_len(d);
+  c->axis = v3_scale(d, 1 / c->len);
+  c->r1 = r1;
+  c->r2 = r2;
+  return object_new(a, cylinder ? &cylinder_ops : &cone_ops, c);
+}
+
+bool shape_set_open(object *o) {
+  if (o->ops != &cone_ops && o->ops != &cylinder_ops) return false;
+  ((cone *)o->shape)->open = true;
+  return true;
+}
