@@ -491,8 +491,14 @@ shape:
 
 /* POV-Ray reads a CSG's children first, then its modifiers. */
 csg:
-  K_UNION '{' csg_kids object_mods '}'
-    { $$ = ast_block(L, K_UNION, @1, 0, NULL, NULL, ast_list_join($3, $4)); }
+  csg_kw '{' csg_kids object_mods '}'
+    { $$ = ast_block(L, $1, @1, 0, NULL, NULL, ast_list_join($3, $4)); }
+;
+
+%type <tok> csg_kw;
+csg_kw:
+  K_UNION { $$ = K_UNION; } | K_MERGE { $$ = K_MERGE; }
+| K_INTERSECTION { $$ = K_INTERSECTION; } | K_DIFFERENCE { $$ = K_DIFFERENCE; }
 ;
 
 csg_kids:
@@ -538,8 +544,25 @@ object_mod:
 | interior
 | K_NO_SHADOW                 { $$ = ast_new(L, K_NO_SHADOW, @1, 0, NULL, NULL); }
 | K_OPEN                      { $$ = ast_new(L, K_OPEN, @1, 0, NULL, NULL); }
+| K_INVERSE                   { $$ = ast_new(L, K_INVERSE, @1, 0, NULL, NULL); }
+| K_NO_IMAGE opt_num          { $$ = ast_new(L, K_NO_IMAGE, @1, 1, V1($2), L1(@1)); }
+| K_NO_REFLECTION opt_num     { $$ = ast_new(L, K_NO_REFLECTION, @1, 1, V1($2), L1(@1)); }
+| K_DOUBLE_ILLUMINATE opt_num { $$ = ast_new(L, K_DOUBLE_ILLUMINATE, @1, 1, V1($2), L1(@1)); }
+| K_CLIPPED_BY '{' clip_body '}'
+    { $$ = ast_block(L, K_CLIPPED_BY, @1, 0, NULL, NULL, $3); }
+| K_BOUNDED_BY '{' clip_body '}'
+    { $$ = ast_block(L, K_BOUNDED_BY, @1, 0, NULL, NULL, $3); }
 | K_STURM opt_num             { $$ = ast_new(L, K_STURM, @1, 1, V1($2), L1(@1)); }
 | K_HOLLOW opt_num            { $$ = ast_new(L, K_HOLLOW, @1, 1, V1($2), L1(@1)); }
+;
+
+/* clipped_by { OBJECTS } | clipped_by { bounded_by }, and the other way
+ * round: the same objects serve both. */
+%type <list> clip_body;
+clip_body:
+  csg_kids
+| K_BOUNDED_BY                { $$ = ast_list_one(ast_new(L, K_BOUNDED_BY, @1, 0, NULL, NULL)); }
+| K_CLIPPED_BY                { $$ = ast_list_one(ast_new(L, K_CLIPPED_BY, @1, 0, NULL, NULL)); }
 ;
 
 /* An optional number after a keyword (`hollow`, `hollow off`,

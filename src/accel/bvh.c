@@ -241,7 +241,7 @@ static inline double box_entry(const bvh_node *n, const double o[3],
 }
 
 bool bvh_intersect(const bvh *b, const ray *r, double tmin, double tmax,
-                   hit *h) {
+                   uint32_t skip, hit *h) {
   if (!b->n_nodes) return false;
   double o[3] = {r->o.x, r->o.y, r->o.z};
   double d[3] = {r->d.x, r->d.y, r->d.z};
@@ -258,6 +258,7 @@ bool bvh_intersect(const bvh *b, const ray *r, double tmin, double tmax,
     if (n->count) {
       for (uint32_t i = n->first; i < n->first + n->count; i++) {
         hit tmp;
+        if (b->objs[i]->flags & skip) continue;
         if (object_intersect(b->objs[i], r, tmin, tmax, &tmp)) {
           *h = tmp;
           tmax = tmp.t;

@@ -35,8 +35,9 @@ void bvh_build(bvh *b, const object *const *objs, const bbox *boxes,
                uint32_t n);
 void bvh_free(bvh *b);
 
-/* Nearest hit with tmin < t < tmax. */
+/* Nearest hit with tmin < t < tmax, ignoring objects with any of the
+ * flags in skip (OBJ_NO_IMAGE for camera rays, ...). */
 bool bvh_intersect(const bvh *b, const ray *r, double tmin, double tmax,
-                   hit *h);
+                   uint32_t skip, hit *h);
 
 #endif

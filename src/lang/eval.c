@@ -270,6 +270,7 @@ static bool is_object_node(const ast *n) {
   switch (n->kind) {
   case K_SPHERE: case K_PLANE: case K_BOX: case K_UNION: case K_OBJECT:
   case K_LIGHT_SOURCE: case K_CYLINDER: case K_CONE: case K_DISC: case K_QUADRIC:
+  case K_MERGE: case K_INTERSECTION: case K_DIFFERENCE:
     return true;
   }
   return false;
@@ -298,6 +299,9 @@ static void add_texture(object *o, texture *t) {
   o->tex = t;
 }
 
+static void eval_clip_or_bound(lang *L, object *o, ast *it);
+static void set_flag(lang *L, object *o, ast *it, uint32_t flag);
+
 static void eval_object_mod(lang *L, object *o, ast *it) {
   xform t;
   switch (it->kind) {
@@ -314,6 +318,12 @@ static void eval_object_mod(lang *L, object *o, ast *it) {
   }
   case K_INTERIOR: o->interior = (interior *)eval_interior(L, it, o->interior); return;
   case K_NO_SHADOW: o->flags |= OBJ_NO_SHADOW; return;
+  case K_INVERSE: o->flags ^= OBJ_INVERSE; return;
+  case K_NO_IMAGE: set_flag(L, o, it, OBJ_NO_IMAGE); return;
+  case K_NO_REFLECTION: set_flag(L, o, it, OBJ_NO_REFLECTION); return;
+  case K_DOUBLE_ILLUMINATE: set_flag(L, o, it, OBJ_DOUBLE_ILLUMINATE); return;
+  case K_CLIPPED_BY:
+  case K_BOUNDED_BY: eval_clip_or_bound(L, o, it); return;
   case K_OPEN:
     if (!shape_set_open(o))
       diag_warning(it->loc, "'open' has no effect on this object");
@@ -434,17 +444,63 @@ static object *eval_shape(lang *L, ast *node) {
   return NULL;
 }
 
-/* union { OBJECTS... MODIFIERS... }: children come first (the grammar
- * guarantees it). */
+/* union | merge | intersection | difference { OBJECTS... MODIFIERS... }:
+ * children come first (the grammar guarantees it).  A difference is an
+ * intersection with every child after the first inverted, as in POV-Ray. */
 static object *eval_csg(lang *L, ast *node, ast **mods) {
-  object *o = csg_new(L->mem, &union_ops);
+  const shape_ops *ops = node->kind == K_UNION    ? &union_ops
+                         : node->kind == K_MERGE ? &merge_ops
+                                                 : &intersection_ops;
+  object *o = csg_new(L->mem, ops);
   ast *it = node->kids;
   for (; it && is_object_node(it); it = it->next) {
     object *k = eval_object(L, it);
-    if (k) csg_add(L->mem, o, k);
+    if (!k) continue;
+    if (node->kind == K_DIFFERENCE && o->n_kids > 0) k->flags ^= OBJ_INVERSE;
+    csg_add(L->mem, o, k);
   }
+  if (o->n_kids == 0 && node->kind != K_UNION)
+    diag_warning(node->loc, "%s with no objects is empty", lex_keyword_name(node->kind));
   *mods = it;
   return o;
+}
+
+/* clipped_by { OBJECTS } / bounded_by { OBJECTS }, or either naming the
+ * other: `clipped_by { bounded_by }` clips by the bounding objects. */
+static void eval_clip_or_bound(lang *L, object *o, ast *it) {
+  bool clip = it->kind == K_CLIPPED_BY;
+  object **list = NULL;
+  uint32_t n = 0;
+  if (it->kids && (it->kids->kind == K_BOUNDED_BY || it->kids->kind == K_CLIPPED_BY)) {
+    bool from_clip = it->kids->kind == K_CLIPPED_BY;
+    list = from_clip ? o->clip : o->bound;
+    n = from_clip ? o->n_clip : o->n_bound;
+    if (!n)
+      diag_error(it->loc, "%s refers to %s, which this object does not have yet",
+                 lex_keyword_name(it->kind), from_clip ? "clipped_by" : "bounded_by");
+  } else {
+    for (ast *k = it->kids; k; k = k->next) n++;
+    list = ARENA_ARRAY(L->mem, object *, n ? n : 1);
+    n = 0;
+    for (ast *k = it->kids; k; k = k->next) {
+      object *ob = eval_object(L, k);
+      if (ob && ob->ops) list[n++] = ob;
+    }
+  }
+  if (clip) {
+    o->clip = list;
+    o->n_clip = n;
+  } else {
+    o->bound = list;
+    o->n_bound = n;
+  }
+}
+
+static void set_flag(lang *L, object *o, ast *it, uint32_t flag) {
+  if (expr_truth(item_float(L, it)))
+    o->flags |= flag;
+  else
+    o->flags &= ~flag;
 }
 
 static object *eval_object(lang *L, ast *node) {
@@ -452,7 +508,10 @@ static object *eval_object(lang *L, ast *node) {
   ast *mods = node->kids;
   switch (node->kind) {
   case K_LIGHT_SOURCE: return eval_light(L, node);
-  case K_UNION: o = eval_csg(L, node, &mods); break;
+  case K_UNION:
+  case K_MERGE:
+  case K_INTERSECTION:
+  case K_DIFFERENCE: o = eval_csg(L, node, &mods); break;
   case K_OBJECT:
     if (node->n == 1) {
       o = object_copy(L->mem, node->v[0].u.obj);

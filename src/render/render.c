@@ -84,7 +84,7 @@ static int core_count(void) {
   return n > 0 ? (int)n : 1;
 }
 
-bool render_scene(const scene *s, const render_options *o, framebuf *fb,
+bool render_scene(scene *s, const render_options *o, framebuf *fb,
                   render_stats *stats, render_times *times) {
   double t0 = render_clock();
   job j;

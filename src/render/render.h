@@ -23,7 +23,7 @@ typedef struct render_times {
   double prepare, render; /* seconds */
 } render_times;
 
-bool render_scene(const scene *s, const render_options *o, framebuf *fb,
+bool render_scene(scene *s, const render_options *o, framebuf *fb,
                   render_stats *stats, render_times *times);
 
 /* Wall-clock seconds, for timing. */

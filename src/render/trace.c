@@ -97,7 +97,7 @@ static rgb shadow_filter(const tracer *t, vec3 p, vec3 dir, double dist,
   while (tmin < tmax) {
     hit h;
     stats_ray(RAY_SHADOW);
-    if (!world_intersect(t->w, &r, tmin, tmax, &h)) break;
+    if (!world_intersect(t->w, &r, tmin, tmax, 0, &h)) break;
     tmin = h.t + SHADOW_STEP;
     const object *o = h.obj;
     if (o->flags & OBJ_NO_SHADOW) continue;
@@ -137,6 +137,7 @@ static rgb metallic_tint(rgb light, rgb c, double m, double n_dot_l) {
 typedef struct surface {
   vec3 p, n; /* point, normal facing the incoming ray */
   vec3 in;   /* incoming direction (unit) */
+  bool double_illuminate;
 } surface;
 
 /* Diffuse and highlights of one layer from all lights. */
@@ -150,6 +151,8 @@ static rgb direct_light(const tracer *t, const surface *sf, const finish *f,
     if (dist <= 0) continue;
     vec3 ldir = v3_scale(to, 1 / dist);
     double n_dot_l = v3_dot(sf->n, ldir);
+    /* double_illuminate: the far side is lit as if it faced the light */
+    if (n_dot_l < 0 && sf->double_illuminate) n_dot_l = -n_dot_l;
     if (n_dot_l < NO_LIGHT) continue;
     rgb lc = rgb_scale(l->colour, light_fade(l, dist));
     if (!l->shadowless) {
@@ -244,6 +247,7 @@ static rgb shade(const tracer *t, const ray *r, const hit *h, int level,
   sf.in = r->d;
   sf.n = object_normal(o, sf.p, h);
   if (v3_dot(sf.n, sf.in) > 0) sf.n = v3_neg(sf.n);
+  sf.double_illuminate = o->flags & OBJ_DOUBLE_ILLUMINATE;
   double cos_i = -v3_dot(sf.in, sf.n);
 
   rgb result = rgb_grey(0);
@@ -306,7 +310,10 @@ static rgb trace(const tracer *t, const ray *r, int level, double weight,
   hit h;
   rgb c;
   double dist;
-  if (world_intersect(t->w, r, MIN_ISECT_DEPTH, MAX_DISTANCE, &h)) {
+  uint32_t skip = kind == RAY_CAMERA ? OBJ_NO_IMAGE
+                  : kind == RAY_REFLECTED ? OBJ_NO_REFLECTION
+                                          : 0;
+  if (world_intersect(t->w, r, MIN_ISECT_DEPTH, MAX_DISTANCE, skip, &h)) {
     c = shade(t, r, &h, level, weight, st);
     dist = h.t;
   } else {

@@ -33,13 +33,16 @@ static void add_unbounded(flat *f, const object *o) {
 }
 
 /* A plain union is only a group: its children go into the hierarchy one
- * by one (POV-Ray's split_union, on by default). */
-static void flatten(flat *f, const object *o) {
-  if (o->ops == &union_ops) {
-    for (uint32_t i = 0; i < o->n_kids; i++) flatten(f, o->kids[i]);
+ * by one (POV-Ray's split_union, on by default).  A union that is
+ * clipped, bounded or inverted acts as a whole and stays one object. */
+static void flatten(flat *f, arena *mem, object *o) {
+  bool plain = !o->n_clip && !o->n_bound && !(o->flags & OBJ_INVERSE);
+  if (o->ops == &union_ops && plain) {
+    for (uint32_t i = 0; i < o->n_kids; i++) flatten(f, mem, o->kids[i]);
     return;
   }
   if (!o->ops) return; /* a light source */
+  csg_prepare(mem, o);
   bbox b;
   if (object_bounds(o, &b))
     add_bounded(f, o, b);
@@ -47,12 +50,12 @@ static void flatten(flat *f, const object *o) {
     add_unbounded(f, o);
 }
 
-void world_build(world *w, const scene *s) {
+void world_build(world *w, scene *s) {
   memset(w, 0, sizeof *w);
   w->scene = s;
   flat f;
   memset(&f, 0, sizeof f);
-  for (size_t i = 0; i < s->n_objects; i++) flatten(&f, s->objects[i]);
+  for (size_t i = 0; i < s->n_objects; i++) flatten(&f, &s->mem, s->objects[i]);
   bvh_build(&w->tree, f.objs, f.boxes, f.n);
   w->unbounded = f.inf;
   w->n_unbounded = f.n_inf;
@@ -70,11 +73,12 @@ void world_free(world *w) {
 }
 
 bool world_intersect(const world *w, const ray *r, double tmin, double tmax,
-                     hit *h) {
-  bool found = bvh_intersect(&w->tree, r, tmin, tmax, h);
+                     uint32_t skip, hit *h) {
+  bool found = bvh_intersect(&w->tree, r, tmin, tmax, skip, h);
   if (found) tmax = h->t;
   for (uint32_t i = 0; i < w->n_unbounded; i++) {
     hit tmp;
+    if (w->unbounded[i]->flags & skip) continue;
     if (object_intersect(w->unbounded[i], r, tmin, tmax, &tmp)) {
       *h = tmp;
       tmax = tmp.t;

@@ -18,11 +18,13 @@ typedef struct world {
   uint32_t n_lights;
 } world;
 
-void world_build(world *w, const scene *s);
+/* Prepares s for rendering (caches CSG boxes in its objects). */
+void world_build(world *w, scene *s);
 void world_free(world *w);
 
-/* Nearest hit with tmin < t < tmax over everything in the scene. */
+/* Nearest hit with tmin < t < tmax over everything in the scene but the
+ * objects with any of the flags in skip. */
 bool world_intersect(const world *w, const ray *r, double tmin, double tmax,
-                     hit *h);
+                     uint32_t skip, hit *h);
 
 #endif

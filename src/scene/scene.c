@@ -69,7 +69,8 @@ static void push_down(scene *s, object *o) {
     object *k = o->kids[i];
     if (!k->tex) k->tex = o->tex;
     if (!k->interior) k->interior = o->interior;
-    if (o->flags & OBJ_NO_SHADOW) k->flags |= OBJ_NO_SHADOW;
+    k->flags |= o->flags & (OBJ_NO_SHADOW | OBJ_NO_IMAGE | OBJ_NO_REFLECTION |
+                            OBJ_DOUBLE_ILLUMINATE);
     push_down(s, k);
   }
 }

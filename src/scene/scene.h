@@ -81,6 +81,10 @@ enum object_flags {
   OBJ_NO_SHADOW = 1 << 0,
   OBJ_HOLLOW = 1 << 1,     /* accepted: matters only for media */
   OBJ_HOLLOW_SET = 1 << 2, /* hollow given explicitly (on or off) */
+  OBJ_INVERSE = 1 << 3,    /* inside and outside swapped */
+  OBJ_NO_IMAGE = 1 << 4,   /* not seen by camera rays */
+  OBJ_NO_REFLECTION = 1 << 5, /* not seen in reflections */
+  OBJ_DOUBLE_ILLUMINATE = 1 << 6, /* lit on both sides */
 };
 
 typedef struct object object;
@@ -94,6 +98,16 @@ struct object {
   object **kids;    /* CSG children */
   uint32_t n_kids;
   uint32_t flags;
+  /* clipped_by: only the surface inside all of these is kept */
+  object **clip;
+  uint32_t n_clip;
+  /* bounded_by: the object is tested only by rays that meet these */
+  object **bound;
+  uint32_t n_bound;
+  /* CSG: the children's world boxes (prepare fills them; unbounded
+   * children have an empty box and the flag below) */
+  bbox *kid_box;
+  uint8_t *kid_unbounded;
   srcloc loc;
 };
 

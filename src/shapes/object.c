@@ -26,16 +26,23 @@ object *object_new(arena *a, const shape_ops *ops, void *shape) {
   return o;
 }
 
+static object **copy_list(arena *a, object *const *list, uint32_t n) {
+  if (!n) return NULL;
+  object **out = ARENA_ARRAY(a, object *, n);
+  for (uint32_t i = 0; i < n; i++) out[i] = object_copy(a, list[i]);
+  return out;
+}
+
 object *object_copy(arena *a, const object *src) {
   object *o = arena_dup(a, src, sizeof *o);
   if (src->ops && src->ops->copy) o->shape = src->ops->copy(a, src->shape);
   if (src->trans) o->trans = arena_dup(a, src->trans, sizeof *src->trans);
   if (src->light) o->light = arena_dup(a, src->light, sizeof *src->light);
-  if (src->n_kids) {
-    o->kids = ARENA_ARRAY(a, object *, src->n_kids);
-    for (uint32_t i = 0; i < src->n_kids; i++)
-      o->kids[i] = object_copy(a, src->kids[i]);
-  }
+  o->kids = copy_list(a, src->kids, src->n_kids);
+  o->clip = copy_list(a, src->clip, src->n_clip);
+  o->bound = copy_list(a, src->bound, src->n_bound);
+  o->kid_box = NULL;
+  o->kid_unbounded = NULL;
   return o;
 }
 
@@ -72,6 +79,8 @@ void object_transform(arena *a, object *o, const xform *t) {
   if (o->tex && !texture_is_plain(o->tex))
     o->tex = texture_transformed(a, o->tex, t);
   if (o->light) light_transform(o->light, t);
+  for (uint32_t i = 0; i < o->n_clip; i++) object_transform(a, o->clip[i], t);
+  for (uint32_t i = 0; i < o->n_bound; i++) object_transform(a, o->bound[i], t);
   if (o->n_kids) {
     for (uint32_t i = 0; i < o->n_kids; i++) object_transform(a, o->kids[i], t);
     return;
@@ -86,8 +95,55 @@ void object_transform(arena *a, object *o, const xform *t) {
   }
 }
 
+/* bounded_by: a ray that meets none of the bounding objects, and does not
+ * start inside one, cannot meet the object. */
+static bool passes_bound(const object *o, const ray *r, double tmin,
+                         double tmax) {
+  for (uint32_t i = 0; i < o->n_bound; i++) {
+    hit h;
+    if (object_inside(o->bound[i], v3_madd(r->o, r->d, tmin)) ||
+        object_intersect(o->bound[i], r, tmin, tmax, &h))
+      return true;
+  }
+  return false;
+}
+
+/* clipped_by: the point must be inside every clipping object. */
+static bool inside_clip(const object *o, vec3 p) {
+  for (uint32_t i = 0; i < o->n_clip; i++)
+    if (!object_inside(o->clip[i], p)) return false;
+  return true;
+}
+
+static int raw_all_hits(const object *o, const ray *r, double tmin,
+                        double tmax, hit *out, int max) {
+  if (o->trans) {
+    ray local = {xform_inv_point(o->trans, r->o), xform_inv_dir(o->trans, r->d)};
+    return o->ops->all_hits(o, &local, tmin, tmax, out, max);
+  }
+  return o->ops->all_hits(o, r, tmin, tmax, out, max);
+}
+
+/* The hits of a clipped object: its own, kept where inside the clip. */
+static int clipped_hits(const object *o, const ray *r, double tmin,
+                        double tmax, hit *out, int max) {
+  hit tmp[SHAPE_MAX_HITS];
+  int n = raw_all_hits(o, r, tmin, tmax, tmp, SHAPE_MAX_HITS), m = 0;
+  for (int i = 0; i < n && m < max; i++) {
+    if (!tmp[i].obj) tmp[i].obj = o;
+    if (inside_clip(o, v3_madd(r->o, r->d, tmp[i].t))) out[m++] = tmp[i];
+  }
+  return m;
+}
+
 bool object_intersect(const object *o, const ray *r, double tmin, double tmax,
                       hit *h) {
+  if (o->n_bound && !passes_bound(o, r, tmin, tmax)) return false;
+  if (o->n_clip) {
+    bool found = clipped_hits(o, r, tmin, tmax, h, 1) == 1;
+    shape_count_test(o->ops->kind, found);
+    return found;
+  }
   bool found;
   h->obj = o; /* a CSG node replaces this with the child hit */
   if (o->trans) {
@@ -102,13 +158,10 @@ bool object_intersect(const object *o, const ray *r, double tmin, double tmax,
 
 int object_all_hits(const object *o, const ray *r, double tmin, double tmax,
                     hit *out, int max) {
-  int n;
-  if (o->trans) {
-    ray local = {xform_inv_point(o->trans, r->o), xform_inv_dir(o->trans, r->d)};
-    n = o->ops->all_hits(o, &local, tmin, tmax, out, max);
-  } else {
-    n = o->ops->all_hits(o, r, tmin, tmax, out, max);
-  }
+  if (o->n_bound && !passes_bound(o, r, tmin, tmax)) return 0;
+  for (int i = 0; i < max; i++) out[i].obj = NULL;
+  int n = o->n_clip ? clipped_hits(o, r, tmin, tmax, out, max)
+                    : raw_all_hits(o, r, tmin, tmax, out, max);
   shape_count_test(o->ops->kind, n > 0);
   /* CSG nodes name the child hit; a primitive's hits are its own */
   for (int i = 0; i < n; i++)
@@ -155,12 +208,33 @@ vec3 object_normal(const object *o, vec3 p, const hit *h) {
 }
 
 bool object_inside(const object *o, vec3 p) {
-  if (o->trans) p = xform_inv_point(o->trans, p);
-  return o->ops->inside(o, p);
+  bool in = (!o->n_clip || inside_clip(o, p)) &&
+            o->ops->inside(o, o->trans ? xform_inv_point(o->trans, p) : p);
+  return (o->flags & OBJ_INVERSE) ? !in : in;
+}
+
+/* World box of a list of objects (bounded_by, clipped_by); false if any is
+ * unbounded. */
+static bool list_bounds(object *const *list, uint32_t n, bbox *b) {
+  *b = bbox_empty();
+  for (uint32_t i = 0; i < n; i++) {
+    bbox kb;
+    if (!object_bounds(list[i], &kb)) return false;
+    *b = bbox_union(*b, kb);
+  }
+  return true;
 }
 
 bool object_bounds(const object *o, bbox *b) {
-  if (!o->ops || !o->ops->bounds(o, b)) return false;
-  if (o->trans) *b = bbox_transform(b, &o->trans->fwd);
-  return !bbox_is_huge(b);
+  if (!o->ops) return false;
+  if (o->flags & OBJ_INVERSE) return false; /* everything outside a hole */
+  if (o->n_bound) return list_bounds(o->bound, o->n_bound, b);
+  bool bounded = o->ops->bounds(o, b);
+  if (bounded && o->trans) *b = bbox_transform(b, &o->trans->fwd);
+  bbox cb;
+  if (o->n_clip && list_bounds(o->clip, o->n_clip, &cb)) {
+    *b = bounded ? bbox_intersect(*b, cb) : cb;
+    bounded = true;
+  }
+  return bounded && !bbox_is_huge(b);
 }

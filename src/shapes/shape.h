@@ -35,7 +35,9 @@ typedef struct hit {
   X(CONE, "Cone")                                                             \
   X(DISC, "Disc")                                                             \
   X(QUADRIC, "Quadric")                                                       \
-  X(UNION, "CSG Union")
+  X(UNION, "CSG Union")                                                       \
+  X(INTERSECTION, "CSG Intersection")                                         \
+  X(MERGE, "CSG Merge")
 
 typedef enum shape_kind {
 #define SHAPE_ENUM(id, name) SHAPE_##id,
@@ -69,7 +71,8 @@ typedef struct shape_ops {
   void *(*copy)(arena *a, const void *shape);
 } shape_ops;
 
-extern const shape_ops sphere_ops, plane_ops, box_ops, union_ops;
+extern const shape_ops sphere_ops, plane_ops, box_ops;
+extern const shape_ops union_ops, intersection_ops, merge_ops;
 extern const shape_ops cylinder_ops, cone_ops, disc_ops, quadric_ops;
 
 /* The largest number of hits one ray collects from one object for CSG; a
@@ -93,6 +96,9 @@ object *quadric_new(arena *a, const double coef[10]);
 /* A CSG node; kids are added with csg_add (builders only). */
 object *csg_new(arena *a, const shape_ops *ops);
 void csg_add(arena *a, object *csg, object *kid);
+/* Before rendering: caches the children's boxes of intersections and
+ * merges, so that rays skip children they cannot meet. */
+void csg_prepare(arena *a, object *o);
 object *object_new(arena *a, const shape_ops *ops, void *shape);
 /* Deep copy of an object tree (shapes are shared when immutable). */
 object *object_copy(arena *a, const object *o);

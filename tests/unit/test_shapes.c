@@ -158,7 +158,7 @@ static void bvh_matches_brute_force(void **state) {
   for (int k = 0; k < RAYS; k++) {
     ray r = {v3(rnd() * 25, rnd() * 25, rnd() * 25), v3_norm(v3(rnd(), rnd(), rnd()))};
     hit a, b = {0, NULL, 0};
-    bool fa = bvh_intersect(&tree, &r, 1e-4, 1e7, &a);
+    bool fa = bvh_intersect(&tree, &r, 1e-4, 1e7, 0, &a);
     bool fb = false;
     double best = 1e7;
     for (int i = 0; i < N; i++) {
