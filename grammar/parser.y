@@ -431,7 +431,7 @@ init_item:
 
 /* Identifiers of scene things used whole, as in #declare A = B; */
 any_id:
-  OBJECT_ID | TEXTURE_ID | PIGMENT_ID | FINISH_ID | INTERIOR_ID
+  TEXTURE_ID | PIGMENT_ID | FINISH_ID | INTERIOR_ID
 | TRANSFORM_ID | CAMERA_ID | ARRAY_ID | FUNCTION_ID
 ;
 
@@ -453,11 +453,13 @@ scene_item:
 
 /* ---- Objects --------------------------------------------------------- */
 
+/* A bare object identifier is an object too, as POV-Ray reads it. */
 object:
   shape
 | csg
 | object_ref
 | light
+| OBJECT_ID                   { $$ = ast_block(L, K_OBJECT, @1, 1, V1($1), L1(@1), ast_list_empty()); }
 ;
 
 opt_comma:
@@ -487,6 +489,14 @@ shape:
 | K_QUADRIC '{' expr opt_comma expr opt_comma expr opt_comma expr object_mods '}'
     { $$ = ast_block(L, K_QUADRIC, @1, 4, (value[]){$3, $5, $7, $9},
                      (srcloc[]){@3, @5, @7, @9}, $10); }
+/* sphere { SphereId ... } and the like: a copy, as object { } */
+| K_SPHERE '{' OBJECT_ID object_mods '}'   { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
+| K_BOX '{' OBJECT_ID object_mods '}'      { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
+| K_CYLINDER '{' OBJECT_ID object_mods '}' { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
+| K_CONE '{' OBJECT_ID object_mods '}'     { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
+| K_PLANE '{' OBJECT_ID object_mods '}'    { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
+| K_DISC '{' OBJECT_ID object_mods '}'     { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
+| K_QUADRIC '{' OBJECT_ID object_mods '}'  { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
 ;
 
 /* POV-Ray reads a CSG's children first, then its modifiers. */
@@ -507,9 +517,7 @@ csg_kids:
 ;
 
 object_ref:
-  K_OBJECT '{' OBJECT_ID object_mods '}'
-    { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
-| K_OBJECT '{' object object_mods '}'
+  K_OBJECT '{' object object_mods '}'
     { $$ = ast_block(L, K_OBJECT, @1, 0, NULL, NULL, ast_list_join(ast_list_one($3), $4)); }
 ;
 
@@ -617,6 +625,7 @@ texture:
 texture_head:
   %empty                      { $$ = ast_list_empty(); }
 | TEXTURE_ID                  { $$ = ast_list_one(ast_new(L, AST_IDENT, @1, 1, V1($1), L1(@1))); }
+| PIGMENT_ID                  { $$ = ast_list_one(ast_new(L, AST_IDENT, @1, 1, V1($1), L1(@1))); }
 ;
 
 texture_items:
@@ -638,6 +647,12 @@ pigment:
 pigment_head:
   %empty                      { $$ = ast_list_empty(); }
 | PIGMENT_ID                  { $$ = ast_list_one(ast_new(L, AST_IDENT, @1, 1, V1($1), L1(@1))); }
+/* a pigment identifier followed by colour components: POV-Ray replaces
+ * the pigment by a colour made of those components alone */
+| PIGMENT_ID colour_item colour_items
+    { value c = expr_colour_items(L, value_colour(0, 0, 0, 0, 0),
+                                  ast_list_join(ast_list_one($2), $3), true);
+      $$ = ast_list_one(ast_new(L, AST_COLOUR, @2, 1, V1(c), L1(@2))); }
 | colour                      { $$ = ast_list_one(ast_new(L, AST_COLOUR, @1, 1, V1($1), L1(@1))); }
 ;
 
@@ -889,6 +904,7 @@ primary:
 defined_arg:
   IDENT { $$ = 0; } | UNDEFINED_ELEM { $$ = 0; }
 | NUM_ID { $$ = 1; } | STRING_ID { $$ = 1; } | any_id { $$ = 1; }
+| OBJECT_ID { $$ = 1; }
 | MACRO_ID { $$ = 1; }
 ;
 

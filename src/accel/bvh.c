@@ -258,8 +258,13 @@ bool bvh_intersect(const bvh *b, const ray *r, double tmin, double tmax,
     if (n->count) {
       for (uint32_t i = n->first; i < n->first + n->count; i++) {
         hit tmp;
-        if (b->objs[i]->flags & skip) continue;
-        if (object_intersect(b->objs[i], r, tmin, tmax, &tmp)) {
+        const object *o = b->objs[i];
+        if (o->flags & skip) continue;
+        /* a hit at exactly the best distance may still win the tie */
+        double limit = found ? nextafter(h->t, INFINITY) : tmax;
+        if (object_intersect(o, r, tmin, limit, &tmp) &&
+            hit_before(&tmp, o, found ? h : NULL)) {
+          tmp.top_id = o->id;
           *h = tmp;
           tmax = tmp.t;
           found = true;

@@ -156,11 +156,9 @@ static void eval_finish_item(lang *L, ast *it, finish *f) {
   case K_PHONG_SIZE: f->phong_size = item_float(L, it); break;
   case K_SPECULAR: f->specular = item_float(L, it); break;
   case K_ROUGHNESS: {
+    /* roughness 0 makes a highlight of zero size; POV-Ray warns */
     double r = item_float(L, it);
-    if (r <= 0) {
-      diag_error(it->vloc[0], "roughness must be greater than 0");
-      r = finish_default.roughness;
-    }
+    if (r == 0) diag_warning(it->vloc[0], "roughness 0: the specular highlight vanishes");
     f->roughness = r;
     break;
   }
@@ -223,7 +221,14 @@ static texture *eval_texture(lang *L, ast *node) {
   for (ast *it = node->kids; it; it = it->next) {
     xform x;
     switch (it->kind) {
-    case AST_IDENT: t = texture_copy_layers(L, it->v[0].u.tex); break;
+    case AST_IDENT:
+      if (it->v[0].kind == VAL_TEXTURE)
+        t = texture_copy_layers(L, it->v[0].u.tex);
+      else if (it->v[0].kind == VAL_PIGMENT)
+        t->pigment = it->v[0].u.pig;
+      else if (eval_xform_item(L, it, &x))
+        texture_move(L, t, &x);
+      break;
     case K_PIGMENT: t->pigment = eval_pigment(L, it, t->pigment); break;
     case K_FINISH: t->finish = eval_finish(L, it, t->finish); break;
     default:
@@ -400,6 +405,11 @@ static object *eval_shape(lang *L, ast *node) {
   case K_SPHERE: {
     vec3 c = expr_get_vec3(L, &node->v[0], node->vloc[0], "the centre of a sphere");
     double r = expr_get_float(L, &node->v[1], node->vloc[1], "the radius of a sphere");
+    if (r < 0) {
+      /* POV-Ray draws such a sphere or not depending on its bounding */
+      diag_warning(node->vloc[1], "negative sphere radius; using %g", -r);
+      r = -r;
+    }
     return sphere_new(L->mem, c, r);
   }
   case K_PLANE: {
@@ -552,14 +562,30 @@ typedef struct camera_items {
   double v_angle;
 } camera_items;
 
-static void look_at(camera *c, vec3 sky, vec3 at) {
+/* sky and the view direction this close to parallel leave no right
+ * vector to aim by (their cross product vanishes). */
+#define PARALLEL_SKY 1e-10
+
+static void look_at(camera *c, vec3 sky, vec3 at, srcloc where) {
   double ld = v3_len(c->direction), lu = v3_len(c->up), lr = v3_len(c->right);
   /* handedness of the (up, direction, right) frame, kept through look_at */
   double h = v3_dot(v3_cross(c->up, c->direction), c->right) < 0 ? -1 : 1;
-  vec3 d = v3_norm(v3_sub(at, c->location));
+  vec3 to = v3_sub(at, c->location);
+  if (v3_len(to) < ZERO_LENGTH) {
+    diag_error(where, "the camera's location and look_at are the same point");
+    return;
+  }
+  vec3 d = v3_norm(to);
   c->direction = v3_scale(d, ld);
-  vec3 r = v3_norm(v3_cross(sky, c->direction));
-  c->right = v3_scale(r, lr * h);
+  vec3 r = v3_cross(sky, c->direction);
+  if (v3_len(r) < PARALLEL_SKY * ld) {
+    /* POV-Ray keeps the right vector it has and says so */
+    diag_warning(where, "the camera looks along its sky vector; using the "
+                        "right vector it already has");
+    r = c->right;
+    h = 1;
+  }
+  c->right = v3_scale(v3_norm(r), lr * h);
   c->up = v3_scale(v3_cross(d, v3_norm(c->right)), lu * h);
 }
 
@@ -579,7 +605,7 @@ static void apply_camera_items(lang *L, camera *c, const camera_items *ci,
   if (ci->up) c->up = ci->v_up;
   if (ci->sky) *sky = ci->v_sky;
   if (ci->location) c->location = ci->v_location;
-  if (ci->look_at) look_at(c, *sky, ci->v_look_at);
+  if (ci->look_at) look_at(c, *sky, ci->v_look_at, node->loc);
   /* orthographic without up and right, or with angle: the view of a
    * perspective camera at the look_at plane */
   if (c->kind == CAMERA_ORTHOGRAPHIC && (!(ci->up || ci->right) || ci->angle)) {
@@ -662,13 +688,13 @@ static void eval_global_settings(lang *L, ast *node) {
       s->assumed_gamma = 2.2;
       break;
     case K_MAX_TRACE_LEVEL: {
+      /* POV-Ray takes anything below 1 as 1 */
       double m = item_float(L, it);
-      if (m < 1 || m > SCENE_MAX_TRACE_LEVEL_LIMIT) {
+      if (m > SCENE_MAX_TRACE_LEVEL_LIMIT)
         diag_error(it->vloc[0], "max_trace_level must be in 1..%d",
                    SCENE_MAX_TRACE_LEVEL_LIMIT);
-      } else {
-        s->max_trace_level = (int)m;
-      }
+      else
+        s->max_trace_level = m < 1 ? 1 : (int)m;
       break;
     }
     case K_ADC_BAILOUT: s->adc_bailout = item_float(L, it); break;

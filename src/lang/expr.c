@@ -146,8 +146,9 @@ value expr_binary(lang *L, int op, value a, value b, srcloc at) {
     case '*': v = x[i] * y[i]; break;
     case '/':
       if (y[i] == 0) {
-        diag_error(at, "division by zero");
-        v = 0;
+        /* POV-Ray warns and goes on with a huge value */
+        diag_warning(at, "division by zero");
+        v = INFINITY;
       } else {
         v = x[i] / y[i];
       }
@@ -265,14 +266,24 @@ value expr_rgb(lang *L, int keyword, value v, srcloc at) {
     diag_error(at, "a color needs numbers, not a %s", kind_name(&v));
     return value_colour(0, 0, 0, 0, 0);
   }
-  if (v.kind == VAL_COLOUR)
-    diag_warning(at, "suspicious expression after rgb: a color where a "
-                     "vector was expected");
   double c[5] = {0, 0, 0, 0, 0};
   bool srgb = keyword == K_SRGB || keyword == K_SRGBF ||
               keyword == K_SRGBT || keyword == K_SRGBFT;
+  bool plain = keyword == K_RGB || keyword == K_SRGB;
+  if (v.kind == VAL_COLOUR || (plain && v.kind == VAL_VECTOR && v.dim > 3))
+    diag_warning(at, "suspicious expression after %s: more than 3 components "
+                     "(the rest are kept as filter and transmit)",
+                 lex_keyword_name(keyword));
+  if (srgb && !(L->scene->assumed_gamma > 0)) {
+    diag_error(at, "%s colors cannot be used before assumed_gamma is set",
+               lex_keyword_name(keyword));
+    return value_colour(0, 0, 0, 0, 0);
+  }
   switch (keyword) {
-  case K_RGB: case K_SRGB: value_components(&v, 3, c); break;
+  case K_RGB: case K_SRGB:
+    /* POV-Ray keeps a 4th and 5th component as filter and transmit */
+    value_components(&v, v.kind == VAL_FLOAT ? 3 : 5, c);
+    break;
   case K_RGBF: case K_SRGBF: value_components(&v, 4, c); break;
   case K_RGBT: case K_SRGBT:
     value_components(&v, 4, c);
@@ -284,7 +295,7 @@ value expr_rgb(lang *L, int keyword, value v, srcloc at) {
   if (srgb) {
     /* sRGB-encoded input goes to the working space: linear when the
      * working gamma is 1, else re-encoded with it */
-    double g = L->scene->assumed_gamma > 0 ? L->scene->assumed_gamma : 1;
+    double g = L->scene->assumed_gamma;
     for (int i = 0; i < 3; i++) c[i] = pow(srgb_decode(c[i]), 1 / g);
   }
   return value_colour(c[0], c[1], c[2], c[3], c[4]);

@@ -24,10 +24,25 @@
 static const texture default_texture = {&pigment_default, &finish_default,
                                         NULL, NULL};
 
+static const void *interior_key(const object *o);
+static bool stack_push(inside_stack *st, const void *key, const interior *in);
+
+/* The interiors containing p: the objects with an interior of their own
+ * (the others change nothing a ray could see), as POV-Ray sets up each
+ * camera ray's container state. */
+static void interiors_at(const world *w, vec3 p, inside_stack *st) {
+  st->n = 0;
+  for (uint32_t i = 0; i < w->n_with_interior; i++) {
+    const object *o = w->with_interior[i];
+    if (object_inside(o, p)) stack_push(st, interior_key(o), o->interior);
+  }
+}
+
 void tracer_init(tracer *t, const world *w) {
   t->w = w;
   t->s = w->scene;
   t->legacy_opacity = !(t->s->version_set && t->s->version >= 3.7);
+  interiors_at(w, t->s->cam.location, &t->camera_inside);
 }
 
 static const texture *texture_of(const object *o) {
@@ -73,6 +88,7 @@ static bool stack_push(inside_stack *st, const void *key, const interior *in) {
 }
 
 /* The identity and the interior of an object for the inside stack. */
+static int stack_find(const inside_stack *st, const void *key);
 static const void *interior_key(const object *o) {
   return o->interior ? (const void *)o->interior : (const void *)o;
 }
@@ -157,7 +173,9 @@ static rgb direct_light(const tracer *t, const surface *sf, const finish *f,
     rgb lc = rgb_scale(l->colour, light_fade(l, dist));
     if (!l->shadowless) {
       lc = rgb_mul(lc, shadow_filter(t, sf->p, ldir, dist, st));
-      if (rgb_max(lc) <= 0) continue;
+      /* negative light is light too: skip only what is black */
+      if (fabs(lc.r) < NO_LIGHT && fabs(lc.g) < NO_LIGHT && fabs(lc.b) < NO_LIGHT)
+        continue;
     }
     if (f->diffuse != 0) {
       double k = f->brilliance == 1 ? n_dot_l : pow(n_dot_l, f->brilliance);
@@ -185,13 +203,30 @@ static rgb direct_light(const tracer *t, const surface *sf, const finish *f,
   return sum;
 }
 
-/* Reflectivity of a finish for the angle of incidence: between min (head
- * on) and max (grazing), POV-Ray's falloff form. */
-static rgb reflectivity(const finish *f, double cos_i) {
-  if (f->refl_min.r == f->refl_max.r && f->refl_min.g == f->refl_max.g &&
-      f->refl_min.b == f->refl_max.b && !f->refl_fresnel)
+/* The unpolarised Fresnel reflectance for cos_i and the relative index
+ * of refraction n (the far side's over the near side's); 1 past the
+ * critical angle. */
+static double fresnel(double cos_i, double n) {
+  double g2 = n * n + cos_i * cos_i - 1;
+  if (g2 < 0) return 1;
+  double g = sqrt(g2);
+  double a = (g - cos_i) / (g + cos_i);
+  double b = (cos_i * (g + cos_i) - 1) / (cos_i * (g - cos_i) + 1);
+  return 0.5 * a * a * (1 + b * b);
+}
+
+/* Reflectivity of a finish for the angle of incidence, between min (head
+ * on) and max (grazing): by the Fresnel term with `fresnel`, else by
+ * POV-Ray's falloff curve (1 - cos)^falloff. */
+static rgb reflectivity(const finish *f, double cos_i, double n_rel) {
+  double frac;
+  if (f->refl_fresnel)
+    frac = fresnel(cos_i, n_rel);
+  else if (f->refl_min.r == f->refl_max.r && f->refl_min.g == f->refl_max.g &&
+           f->refl_min.b == f->refl_max.b)
     return f->refl_max;
-  double frac = pow(fmax(0, 1 - cos_i), f->refl_falloff);
+  else
+    frac = pow(fmax(0, 1 - cos_i), f->refl_falloff);
   return rgb_add(rgb_scale(f->refl_max, frac), rgb_scale(f->refl_min, 1 - frac));
 }
 
@@ -202,30 +237,50 @@ static double medium_ior(const inside_stack *st) {
   return st->n ? st->in[st->n - 1]->ior : 1.0;
 }
 
+/* What crossing the surface of o means for a ray in the interiors st:
+ * leaving one it is in, or entering a new one; the index of refraction on
+ * each side; and the interiors beyond. */
+typedef struct crossing {
+  bool leaving;
+  const interior *in; /* the interior left or entered */
+  double n_from, n_to;
+  inside_stack beyond;
+} crossing;
+
+static void cross(const inside_stack *st, const object *o, crossing *c) {
+  c->in = interior_of(o);
+  c->beyond = *st;
+  int at = stack_find(st, interior_key(o));
+  c->leaving = at >= 0;
+  if (c->leaving) {
+    stack_remove(&c->beyond, at);
+    /* leaving an interior that is not the innermost bends nothing, as in
+     * POV-Ray: the ray is still inside the ones it entered later */
+    c->n_from = c->n_to = 1;
+    if (at == st->n - 1) {
+      c->n_from = c->in->ior;
+      c->n_to = medium_ior(&c->beyond);
+    }
+  } else {
+    c->n_from = medium_ior(st);
+    c->n_to = c->in->ior;
+    stack_push(&c->beyond, interior_key(o), c->in);
+  }
+}
+
 /* The ray carried on through the surface: bent by the change of index of
  * refraction (Heckbert's form), or reflected when the angle is past the
  * critical one.  *tir tells the caller which: POV-Ray adds the totally
- * reflected light without the surface's filter colour. */
-static rgb transmit(const tracer *t, const surface *sf, const object *o,
+ * reflected light without the surface's filter colour, and then no other
+ * reflection of that surface. */
+static rgb transmit(const tracer *t, const surface *sf, const crossing *cr,
                     int level, double weight, const inside_stack *st,
                     bool *tir) {
-  const interior *in = interior_of(o);
-  inside_stack next = *st;
-  int at = stack_find(st, interior_key(o));
-  double n_from, n_to;
-  if (at >= 0) { /* leaving */
-    n_from = in->ior;
-    stack_remove(&next, at);
-    n_to = medium_ior(&next);
-  } else { /* entering */
-    n_from = medium_ior(st);
-    n_to = in->ior;
-    stack_push(&next, interior_key(o), in);
-  }
-  double eta = n_from / n_to;
+  double eta = cr->n_from / cr->n_to;
   ray out = {sf->p, sf->in};
   *tir = false;
-  if (fabs(eta - 1) < IOR_SAME) return trace(t, &out, level, weight, &next, RAY_TRANSMITTED);
+  if (fabs(eta - 1) < IOR_SAME)
+    return trace(t, &out, level, weight, &cr->beyond, RAY_TRANSMITTED);
   double c = -v3_dot(sf->in, sf->n);
   double k = 1 + eta * eta * (c * c - 1);
   if (k < 0) { /* total internal reflection: the ray stays inside */
@@ -234,8 +289,20 @@ static rgb transmit(const tracer *t, const surface *sf, const object *o,
     return trace(t, &out, level + 1, weight, st, RAY_REFLECTED);
   }
   out.d = v3_norm(v3_add(v3_scale(sf->in, eta), v3_scale(sf->n, eta * c - sqrt(k))));
-  return trace(t, &out, level + 1, weight, &next, RAY_REFRACTED);
+  return trace(t, &out, level + 1, weight, &cr->beyond, RAY_REFRACTED);
 }
+
+/* One texture layer's reflection, kept until the reflected ray is traced. */
+typedef struct layer_reflection {
+  rgb rho;         /* reflectivity, already filtered by the layers above */
+  double exponent; /* reflection exponent */
+} layer_reflection;
+
+/* Up to this many texture layers reflect separately; deeper layers of a
+ * stack that tall add nothing visible. */
+#define MAX_REFLECTING_LAYERS 16
+
+static rgb interior_fade(const interior *in, rgb c, double d);
 
 /* The colour of the surface hit, all layers (POVRAY-PARITY.md, lighting). */
 static rgb shade(const tracer *t, const ray *r, const hit *h, int level,
@@ -249,10 +316,14 @@ static rgb shade(const tracer *t, const ray *r, const hit *h, int level,
   if (v3_dot(sf.n, sf.in) > 0) sf.n = v3_neg(sf.n);
   sf.double_illuminate = o->flags & OBJ_DOUBLE_ILLUMINATE;
   double cos_i = -v3_dot(sf.in, sf.n);
+  crossing cr;
+  cross(st, o, &cr);
 
   rgb result = rgb_grey(0);
   rgb filter = rgb_grey(1); /* what the layers so far let through */
-  rgb refl_sum = rgb_grey(0);
+  layer_reflection refl[MAX_REFLECTING_LAYERS];
+  int n_refl = 0;
+  double refl_w = 0;
   for (const texture *l = texture_of(o); l; l = l->next) {
     rgbft c = pigment_at(l->pigment, sf.p);
     rgb col = rgbft_rgb(c);
@@ -264,23 +335,45 @@ static rgb shade(const tracer *t, const ray *r, const hit *h, int level,
     layer = rgb_scale(layer, opacity);
     layer = rgb_add(layer, direct_light(t, &sf, f, col, opacity, st));
     result = rgb_add(result, rgb_mul(layer, filter));
-    rgb rho = reflectivity(f, cos_i);
-    refl_sum = rgb_add(refl_sum, rgb_mul(rho, filter));
-    filter = rgb_mul(filter, rgb_make(c.r * c.f + c.t, c.g * c.f + c.t,
-                                      c.b * c.f + c.t));
+    rgb rho = reflectivity(f, cos_i, cr.n_to / cr.n_from);
+    if (f->refl_metallic > 0) rho = metallic_tint(rho, col, f->refl_metallic, cos_i);
+    rgb pass = rgb_make(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t);
+    /* conserve_energy: what is reflected is not also transmitted */
+    if (f->conserve_energy)
+      pass = rgb_mul(pass, rgb_make(1 - rho.r, 1 - rho.g, 1 - rho.b));
+    if (rgb_max(rho) > 0 && n_refl < MAX_REFLECTING_LAYERS) {
+      refl[n_refl].rho = rgb_mul(rho, filter);
+      refl[n_refl].exponent = f->refl_exponent;
+      refl_w = fmax(refl_w, rgb_max(refl[n_refl].rho));
+      n_refl++;
+    }
+    filter = rgb_mul(filter, pass);
     if (rgb_max(filter) < s->adc_bailout) break;
   }
-  double refl_w = rgb_max(refl_sum);
-  if (refl_w > 0) {
-    ray rr = {sf.p, v3_madd(sf.in, sf.n, 2 * cos_i)};
-    rgb rc = trace(t, &rr, level + 1, weight * refl_w, st, RAY_REFLECTED);
-    result = rgb_add(result, rgb_mul(rc, refl_sum));
-  }
+  bool tir = false;
   double trans_w = rgb_max(filter);
   if (trans_w > s->adc_bailout) {
-    bool tir;
-    rgb tc = transmit(t, &sf, o, level, weight * trans_w, st, &tir);
-    result = rgb_add(result, tir ? tc : rgb_mul(tc, filter));
+    rgb tc = transmit(t, &sf, &cr, level, weight * trans_w, st, &tir);
+    if (!tir) tc = rgb_mul(tc, filter);
+    /* fading: the light that comes on through this surface (refracted or
+     * totally reflected) has crossed the interior the ray was in, and is
+     * dimmed by the length of that crossing; the surface's own light and
+     * its reflection are not, as in POV-Ray */
+    if (st->n) tc = interior_fade(st->in[st->n - 1], tc, h->t);
+    result = rgb_add(result, tc);
+  }
+  if (n_refl && !tir) {
+    ray rr = {sf.p, v3_madd(sf.in, sf.n, 2 * cos_i)};
+    rgb rc = trace(t, &rr, level + 1, weight * refl_w, st, RAY_REFLECTED);
+    for (int i = 0; i < n_refl; i++) {
+      rgb seen = rc;
+      /* reflection exponent: POV-Ray raises the reflected colour to 1/E */
+      if (refl[i].exponent != 1)
+        seen = rgb_make(pow(fmax(0, rc.r), 1 / refl[i].exponent),
+                        pow(fmax(0, rc.g), 1 / refl[i].exponent),
+                        pow(fmax(0, rc.b), 1 / refl[i].exponent));
+      result = rgb_add(result, rgb_mul(seen, refl[i].rho));
+    }
   }
   return result;
 }
@@ -320,12 +413,14 @@ static rgb trace(const tracer *t, const ray *r, int level, double weight,
     c = rgbft_rgb(s->background);
     dist = INFINITY;
   }
-  if (st->n && dist < INFINITY) c = interior_fade(st->in[st->n - 1], c, dist);
+  (void)dist;
   return c;
 }
 
 rgb trace_camera_ray(const tracer *t, const ray *r) {
+  if (t->s->cam.kind == CAMERA_PERSPECTIVE)
+    return trace(t, r, 0, 1.0, &t->camera_inside, RAY_CAMERA);
   inside_stack st;
-  st.n = 0;
+  interiors_at(t->w, r->o, &st);
   return trace(t, r, 0, 1.0, &st, RAY_CAMERA);
 }

@@ -26,6 +26,9 @@ typedef struct tracer {
   const world *w;
   const scene *s;
   bool legacy_opacity; /* scenes below version 3.7 */
+  /* the interiors the camera is in (a perspective camera's rays all start
+   * at its location; an orthographic camera's are found ray by ray) */
+  inside_stack camera_inside;
 } tracer;
 
 void tracer_init(tracer *t, const world *w);

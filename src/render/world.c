@@ -6,6 +6,8 @@
 #include "util/arena.h"
 
 typedef struct flat {
+  const object **inter;
+  uint32_t n_inter, cap_inter;
   const object **objs;
   bbox *boxes;
   uint32_t n, cap;
@@ -42,7 +44,15 @@ static void flatten(flat *f, arena *mem, object *o) {
     return;
   }
   if (!o->ops) return; /* a light source */
+  o->id = f->n + f->n_inf;
   csg_prepare(mem, o);
+  if (o->interior) {
+    if (f->n_inter == f->cap_inter) {
+      f->cap_inter = f->cap_inter ? f->cap_inter * 2 : 16;
+      f->inter = xrealloc(f->inter, f->cap_inter * sizeof *f->inter);
+    }
+    f->inter[f->n_inter++] = o;
+  }
   bbox b;
   if (object_bounds(o, &b))
     add_bounded(f, o, b);
@@ -60,6 +70,8 @@ void world_build(world *w, scene *s) {
   w->unbounded = f.inf;
   w->n_unbounded = f.n_inf;
   w->n_objects = f.n + f.n_inf;
+  w->with_interior = f.inter;
+  w->n_with_interior = f.n_inter;
   w->lights = (const light *const *)s->lights;
   w->n_lights = (uint32_t)s->n_lights;
   free(f.objs);
@@ -69,19 +81,21 @@ void world_build(world *w, scene *s) {
 void world_free(world *w) {
   bvh_free(&w->tree);
   free(w->unbounded);
+  free(w->with_interior);
   memset(w, 0, sizeof *w);
 }
 
 bool world_intersect(const world *w, const ray *r, double tmin, double tmax,
                      uint32_t skip, hit *h) {
   bool found = bvh_intersect(&w->tree, r, tmin, tmax, skip, h);
-  if (found) tmax = h->t;
   for (uint32_t i = 0; i < w->n_unbounded; i++) {
     hit tmp;
-    if (w->unbounded[i]->flags & skip) continue;
-    if (object_intersect(w->unbounded[i], r, tmin, tmax, &tmp)) {
+    const object *o = w->unbounded[i];
+    if (o->flags & skip) continue;
+    double limit = found ? nextafter(h->t, INFINITY) : tmax;
+    if (object_intersect(o, r, tmin, limit, &tmp) && hit_before(&tmp, o, found ? h : NULL)) {
+      tmp.top_id = o->id;
       *h = tmp;
-      tmax = tmp.t;
       found = true;
     }
   }

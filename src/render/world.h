@@ -16,6 +16,10 @@ typedef struct world {
   uint32_t n_objects; /* primitives after flattening */
   const light *const *lights;
   uint32_t n_lights;
+  /* the objects with an interior of their own, for finding the interiors
+   * a camera ray starts in */
+  const object **with_interior;
+  uint32_t n_with_interior;
 } world;
 
 /* Prepares s for rendering (caches CSG boxes in its objects). */

@@ -108,6 +108,9 @@ struct object {
    * children have an empty box and the flag below) */
   bbox *kid_box;
   uint8_t *kid_unbounded;
+  /* order in the prepared scene: of two hits at the same distance the
+   * object that came first in the scene wins (the tie rule) */
+  uint32_t id;
   srcloc loc;
 };
 

@@ -41,8 +41,8 @@ static bool slabs(const box *b, const ray *r, hit cand[2]) {
     if (t_in > t_out) return false;
   }
   if (face_in < 0 || face_out < 0) return false; /* parallel to all slabs */
-  cand[0] = (hit){t_in, NULL, face_in};
-  cand[1] = (hit){t_out, NULL, face_out};
+  cand[0] = (hit){.t = t_in, .part = face_in};
+  cand[1] = (hit){.t = t_out, .part = face_out};
   return true;
 }
 

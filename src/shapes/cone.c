@@ -40,7 +40,7 @@ static int candidates(const cone *c, const ray *r, hit cand[4]) {
                                                      : roots_quadratic(0, b, cc, t);
   for (int i = 0; i < m; i++) {
     double h = h0 + t[i] * hd;
-    if (h >= 0 && h <= c->len && c->r1 + k * h >= 0) cand[n++] = (hit){t[i], NULL, CONE_SIDE};
+    if (h >= 0 && h <= c->len && c->r1 + k * h >= 0) cand[n++] = (hit){.t = t[i], .part = CONE_SIDE};
   }
   if (c->open || fabs(hd) < CONE_PARALLEL) return n;
   /* caps: the discs at heights 0 and len */
@@ -49,7 +49,7 @@ static int candidates(const cone *c, const ray *r, hit cand[4]) {
     double tc = (hc - h0) / hd;
     vec3 v = v3_madd(v0, vd, tc);
     if (v3_dot(v, v) <= rc * rc)
-      cand[n++] = (hit){tc, NULL, cap ? CONE_TOP_CAP : CONE_BASE_CAP};
+      cand[n++] = (hit){.t = tc, .part = cap ? CONE_TOP_CAP : CONE_BASE_CAP};
   }
   return n;
 }

@@ -51,7 +51,7 @@ static int quadric_all_hits(const object *o, const ray *r, double tmin,
   double t[2];
   int n = roots_along(o->shape, r, t);
   hit cand[2];
-  for (int k = 0; k < n; k++) cand[k] = (hit){t[k], NULL, 0};
+  for (int k = 0; k < n; k++) cand[k] = (hit){.t = t[k], .part = 0};
   return shape_emit_hits(cand, n, fmax(tmin, QUADRIC_TOLERANCE), tmax, out, max);
 }
 

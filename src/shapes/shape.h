@@ -24,6 +24,7 @@ typedef struct hit {
   double t;
   const object *obj; /* the primitive hit */
   int part;          /* shape-specific: box face, ... */
+  uint32_t top_id;   /* id of the prepared scene's object it belongs to */
 } hit;
 
 /* Shape kinds, in the order of the statistics table. */
@@ -121,6 +122,15 @@ vec3 object_normal(const object *o, vec3 p, const hit *h);
 bool object_inside(const object *o, vec3 p);
 /* World bounds; false for unbounded objects. */
 bool object_bounds(const object *o, bbox *b);
+
+/* The tie rule: does hit a, on the object `top` of the prepared scene
+ * that produced it, come before the best hit so far (NULL for none)?
+ * Nearer wins; at the same distance the object earlier in the scene. */
+static inline bool hit_before(const hit *a, const object *top, const hit *best) {
+  if (!best) return true;
+  if (a->t != best->t) return a->t < best->t;
+  return top->id > best->top_id;
+}
 
 /* Per-thread intersection test counters by shape kind (render/stats). */
 void shape_count_test(shape_kind k, bool hit);

@@ -46,7 +46,7 @@ static int sphere_all_hits(const object *o, const ray *r, double tmin,
   int n = roots_quadratic(v3_dot(r->d, r->d), 2 * v3_dot(oc, r->d),
                           v3_dot(oc, oc) - s->r * s->r, t);
   hit cand[2];
-  for (int i = 0; i < n; i++) cand[i] = (hit){t[i], NULL, 0};
+  for (int i = 0; i < n; i++) cand[i] = (hit){.t = t[i], .part = 0};
   return shape_emit_hits(cand, n, fmax(tmin, SPHERE_TOLERANCE), tmax, out, max);
 }
 
