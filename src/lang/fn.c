@@ -75,6 +75,91 @@ double fn_math2(fn_math m, double x, double y) {
   }
 }
 
+/* ---- POV-Ray's internal functions -------------------------------------- */
+
+/* x, y, z and the first extra parameters, as functions.inc lists them. */
+typedef double (*internal_impl)(const double *p);
+
+static double f_sphere(const double *p) {
+  return sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - p[3];
+}
+
+static double f_r(const double *p) {
+  return sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+}
+
+/* Number, name and number of extra parameters (beyond x, y, z) of every
+ * internal function of POV-Ray 3.7; NULL where scry does not implement
+ * it yet. */
+static const struct internal_fn {
+  int number;
+  const char *name;
+  int extra;
+  internal_impl impl;
+} internal_fns[] = {
+    {0, "f_algbr_cyl1", 5, NULL},       {1, "f_algbr_cyl2", 5, NULL},
+    {2, "f_algbr_cyl3", 5, NULL},       {3, "f_algbr_cyl4", 5, NULL},
+    {4, "f_bicorn", 2, NULL},           {5, "f_bifolia", 2, NULL},
+    {6, "f_blob", 5, NULL},             {7, "f_blob2", 4, NULL},
+    {8, "f_boy_surface", 2, NULL},      {9, "f_comma", 1, NULL},
+    {10, "f_cross_ellipsoids", 4, NULL}, {11, "f_crossed_trough", 1, NULL},
+    {12, "f_cubic_saddle", 1, NULL},    {13, "f_cushion", 1, NULL},
+    {14, "f_devils_curve", 1, NULL},    {15, "f_devils_curve_2d", 6, NULL},
+    {16, "f_dupin_cyclid", 6, NULL},    {17, "f_ellipsoid", 3, NULL},
+    {18, "f_enneper", 1, NULL},         {19, "f_flange_cover", 4, NULL},
+    {20, "f_folium_surface", 3, NULL},  {21, "f_folium_surface_2d", 6, NULL},
+    {22, "f_glob", 1, NULL},            {23, "f_heart", 1, NULL},
+    {24, "f_helical_torus", 10, NULL},  {25, "f_helix1", 7, NULL},
+    {26, "f_helix2", 7, NULL},          {27, "f_hex_x", 1, NULL},
+    {28, "f_hex_y", 1, NULL},           {29, "f_hetero_mf", 6, NULL},
+    {30, "f_hunt_surface", 1, NULL},    {31, "f_hyperbolic_torus", 3, NULL},
+    {32, "f_isect_ellipsoids", 4, NULL}, {33, "f_kampyle_of_eudoxus", 3, NULL},
+    {34, "f_kampyle_of_eudoxus_2d", 6, NULL}, {35, "f_klein_bottle", 1, NULL},
+    {36, "f_kummer_surface_v1", 1, NULL}, {37, "f_kummer_surface_v2", 4, NULL},
+    {38, "f_lemniscate_of_gerono", 1, NULL},
+    {39, "f_lemniscate_of_gerono_2d", 6, NULL},
+    {40, "f_mesh1", 5, NULL},           {41, "f_mitre", 1, NULL},
+    {42, "f_nodal_cubic", 1, NULL},     {43, "f_odd", 1, NULL},
+    {44, "f_ovals_of_cassini", 4, NULL}, {45, "f_paraboloid", 1, NULL},
+    {46, "f_parabolic_torus", 3, NULL}, {47, "f_ph", 0, NULL},
+    {48, "f_pillow", 1, NULL},          {49, "f_piriform", 1, NULL},
+    {50, "f_piriform_2d", 7, NULL},     {51, "f_poly4", 5, NULL},
+    {52, "f_polytubes", 6, NULL},       {53, "f_quantum", 1, NULL},
+    {54, "f_quartic_paraboloid", 1, NULL}, {55, "f_quartic_saddle", 1, NULL},
+    {56, "f_quartic_cylinder", 3, NULL}, {57, "f_r", 0, f_r},
+    {58, "f_ridge", 6, NULL},           {59, "f_ridged_mf", 6, NULL},
+    {60, "f_rounded_box", 4, NULL},     {61, "f_sphere", 1, f_sphere},
+    {62, "f_spikes", 5, NULL},          {63, "f_spikes_2d", 4, NULL},
+    {64, "f_spiral", 6, NULL},          {65, "f_steiners_roman", 1, NULL},
+    {66, "f_strophoid", 4, NULL},       {67, "f_strophoid_2d", 7, NULL},
+    {68, "f_superellipsoid", 2, NULL},  {69, "f_th", 0, NULL},
+    {70, "f_torus", 2, NULL},           {71, "f_torus2", 3, NULL},
+    {72, "f_torus_gumdrop", 1, NULL},   {73, "f_umbrella", 1, NULL},
+    {74, "f_witch_of_agnesi", 2, NULL}, {75, "f_witch_of_agnesi_2d", 6, NULL},
+    {76, "f_noise3d", 0, NULL},         {78, "f_noise_generator", 1, NULL},
+};
+
+static const struct internal_fn *find_internal(int n) {
+  for (size_t i = 0; i < sizeof internal_fns / sizeof *internal_fns; i++)
+    if (internal_fns[i].number == n) return &internal_fns[i];
+  return NULL;
+}
+
+const fn_code *fn_internal(arena *mem, int n, srcloc at) {
+  const struct internal_fn *in = find_internal(n);
+  if (!in) return NULL;
+  fn_code *f = ARENA_NEW(mem, fn_code);
+  f->n_params = f->n_locals = 3 + in->extra;
+  f->max_stack = 1;
+  f->n = 1;
+  f->code = ARENA_NEW(mem, fn_insn);
+  f->code->op = FN_INTERNAL;
+  f->code->a = (uint16_t)n;
+  f->loc = at;
+  f->missing = in->impl ? NULL : in->name;
+  return f;
+}
+
 /* ---- Compilation ----------------------------------------------------- */
 
 typedef struct emitter {
@@ -82,6 +167,7 @@ typedef struct emitter {
   fn_insn *code;
   uint32_t n, cap;
   int depth, max_depth;
+  const char *missing;
 } emitter;
 
 static uint32_t emit(emitter *e, fn_op op, int a, double d, const fn_code *fn,
@@ -151,6 +237,7 @@ static bool fold(emitter *e, const fn_node *n) {
 }
 
 static void compile(emitter *e, const fn_node *n) {
+  if (n->op == FN_CALL && n->fn->missing && !e->missing) e->missing = n->fn->missing;
   switch ((fn_op)n->op) {
   case FN_CONST: emit(e, FN_CONST, 0, n->d, NULL, 0, 1); return;
   case FN_LOCAL: emit(e, FN_LOCAL, n->a, 0, NULL, 0, 1); return;
@@ -177,7 +264,7 @@ static void compile(emitter *e, const fn_node *n) {
 
 const fn_code *fn_compile(arena *mem, const fn_node *body, int n_params,
                           int n_locals, srcloc at) {
-  emitter e = {mem, NULL, 0, 0, 0, 0};
+  emitter e = {mem, NULL, 0, 0, 0, 0, NULL};
   compile(&e, body);
   if (e.max_depth >= FN_STACK) {
     free(e.code);
@@ -190,6 +277,7 @@ const fn_code *fn_compile(arena *mem, const fn_node *body, int n_params,
   f->n = e.n;
   f->code = arena_dup(mem, e.code, e.n * sizeof *e.code);
   f->loc = at;
+  f->missing = e.missing;
   free(e.code);
   return f;
 }
@@ -220,6 +308,11 @@ static double run(const fn_insn *code, uint32_t n, double *locals, int depth) {
       sp -= f->n_params;
       st[sp] = fn_eval_depth(f, st + sp, depth + 1);
       sp++;
+      break;
+    }
+    case FN_INTERNAL: {
+      const struct internal_fn *in = find_internal(i->a);
+      st[sp++] = in && in->impl ? in->impl(locals) : 0;
       break;
     }
     case FN_SUM:

@@ -32,6 +32,7 @@ typedef enum fn_op {
   FN_SELECT3, FN_SELECT4,
   FN_CALL,   /* fn: a user function; its arguments are on the stack */
   FN_SUM, FN_PROD, /* a: the variable; the body follows, b instructions */
+  FN_INTERNAL, /* a: POV-Ray's internal function number, on the locals */
 } fn_op;
 
 /* One-argument and two-argument math functions. */
@@ -59,6 +60,9 @@ typedef struct fn_code {
   uint32_t n;
   fn_insn *code;
   srcloc loc;
+  /* the name of an internal function this one needs that scry does not
+   * have yet; such a function may be declared but not evaluated */
+  const char *missing;
 } fn_code;
 
 /* The body's tree, built by the parser's actions. */
@@ -87,6 +91,10 @@ const fn_code *fn_compile(arena *mem, const fn_node *body, int n_params,
  * FN_MAX_DEPTH return 0 (they cannot happen: a function cannot call
  * itself, since it is declared only once its body is complete). */
 double fn_eval(const fn_code *f, const double *args);
+
+/* POV-Ray's internal function number n (functions.inc declares them as
+ * `function { internal(n) }`), or NULL if there is no such number. */
+const fn_code *fn_internal(arena *mem, int n, srcloc at);
 
 /* Applies a math function (shared with the parser's constant folding). */
 double fn_math1(fn_math m, double x);

@@ -150,13 +150,24 @@ value fnp_define(lang *L, fn_node *body, srcloc at) {
 
 value fnp_internal(lang *L, value number, srcloc at) {
   double n = expr_get_float(L, &number, at, "internal()");
-  diag_error(at, "internal function %g is not implemented in scry yet", n);
   value v = {.kind = VAL_NONE};
+  const fn_code *code = fn_internal(L->mem, (int)n, at);
+  if (!code) {
+    diag_error(at, "there is no internal function %g", n);
+    return v;
+  }
+  v.kind = VAL_FUNCTION;
+  v.u.fn = code;
   return v;
 }
 
 value fnp_call(lang *L, value f, ast_list args, srcloc at) {
   const fn_code *code = f.u.fn;
+  if (code->missing) {
+    diag_error(at, "this function needs %s, which scry does not implement yet",
+               code->missing);
+    return value_float(0);
+  }
   double a[FN_MAX_PARAMS];
   int n = 0;
   for (ast *it = args.head; it; it = it->next) {
