@@ -124,6 +124,33 @@ dist-hook:
 clean-local:
 	rm -rf tests/out
 
+## ---- Fuzzing ------------------------------------------------------------
+
+# make fuzz [FUZZ_SECONDS=600]: builds the libFuzzer target with clang,
+# AddressSanitizer and UndefinedBehaviorSanitizer, seeds it with every
+# language case and regression scene, and runs it; crashes land in
+# fuzz/out/.  Needs clang (apt-get install clang).
+FUZZ_SECONDS = 60
+CLANG = clang
+FUZZ_FLAGS = -g -O1 -std=c11 -fsanitize=fuzzer,address,undefined \
+	-fno-sanitize-recover=undefined -I$(top_builddir) -include config.h \
+	-I$(srcdir)/src -Igrammar
+EXTRA_DIST += tests/fuzz/fuzz_parse.c
+
+tests/fuzz/fuzz_parse: $(srcdir)/tests/fuzz/fuzz_parse.c $(libscry_a_SOURCES) $(GRAMMAR_C)
+	$(AM_V_GEN)$(MKDIR_P) tests/fuzz && $(CLANG) $(FUZZ_FLAGS) \
+	  -DSCRY_INSTALL_INCLUDE_DIR='"/nonexistent"' -DSCRY_SOURCE_INCLUDE_DIR='"/nonexistent"' \
+	  -o $@ $(srcdir)/tests/fuzz/fuzz_parse.c \
+	  $(filter %.c,$(addprefix $(srcdir)/,$(libscry_a_SOURCES))) grammar/parser.c grammar/lexer.c \
+	  $(PNG_LIBS) -lm -lpthread
+
+.PHONY: fuzz
+fuzz: tests/fuzz/fuzz_parse
+	$(MKDIR_P) fuzz/corpus fuzz/out
+	cp $(srcdir)/tests/lang/*.scn $(srcdir)/tests/scenes/*.pov fuzz/corpus/
+	tests/fuzz/fuzz_parse -max_total_time=$(FUZZ_SECONDS) -max_len=4096 \
+	  -timeout=10 -rss_limit_mb=4096 -artifact_prefix=fuzz/out/ fuzz/corpus
+
 ## ---- Sanitizer unit tests, for .ci/run ---------------------------------
 
 .PHONY: unit-check

@@ -747,9 +747,11 @@ value eval_array(lang *L, srcloc at, ast_list dims, ast *init) {
       return v;
     }
     double size = expr_get_float(L, &d->v[0], d->vloc[0], "an array size");
-    if (!(size >= 1) || size * (double)n > ARRAY_MAX_ELEMENTS) {
-      diag_error(d->vloc[0], "an array size must be between 1 and %u elements "
-                 "in all, not %g", ARRAY_MAX_ELEMENTS, size);
+    double limit = L->opt->max_array_elements ? (double)L->opt->max_array_elements
+                                              : ARRAY_MAX_ELEMENTS;
+    if (!(size >= 1) || size * (double)n > limit) {
+      diag_error(d->vloc[0], "an array size must be between 1 and %g elements "
+                 "in all, not %g", limit, size);
       return v;
     }
     a->dims[a->ndims++] = (uint32_t)size;

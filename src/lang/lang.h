@@ -32,6 +32,10 @@ typedef struct lang_options {
   int image_width, image_height;
   bool dump_ast;
   FILE *dump_out;
+  /* no #include and no #fopen at all (fuzzing) */
+  bool no_file_access;
+  /* the largest array allowed; 0 for the default */
+  size_t max_array_elements;
   /* folders #fopen may use besides the scene's and the current one */
   const char **io_paths;
   int n_io_paths;

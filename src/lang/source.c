@@ -698,6 +698,11 @@ static void do_fopen(lang *L, srcloc at) {
     L->aborted = true;
     return;
   }
+  if (L->opt->no_file_access) {
+    diag_error(at, "#fopen is turned off");
+    L->aborted = true;
+    return;
+  }
   const char *path = name.u.str->s;
   const char *dirs[66];
   int n = 0;
@@ -892,6 +897,11 @@ static char *find_include(lang *L, const char *name) {
 static void do_include(lang *L, srcloc at) {
   value v;
   if (!lang_parse_nested(L, START_STRING, &v, NULL)) return;
+  if (L->opt->no_file_access) {
+    diag_error(at, "#include is turned off");
+    L->aborted = true;
+    return;
+  }
   const char *name = v.u.str->s;
   if (L->src.include_depth >= LANG_MAX_INCLUDE_DEPTH) {
     diag_error(at, "includes nested more than %d deep (does \"%s\" include "
