@@ -96,8 +96,9 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
 /* No conflicts are allowed.  The optional commas of POV-Ray's syntax
  * (`sphere { <0,0,0> 1 }` is legal) would make every expression followed
  * by another one ambiguous on `+` and `-`; POV-Ray reads `<1,2,3> -4` as
- * one expression, and so do we: `expr: sum` has the lowest precedence, so
- * bison shifts the operator instead of ending the expression. */
+ * one expression, and so do we: the empty optional comma and the rules
+ * that end an expression (colour_head: expr, rgb EXPR...) have the lowest
+ * precedence, OPT_COMMA, so bison shifts the operator instead. */
 %expect 0
 
 %union {
@@ -325,7 +326,7 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
 %token K_WHILE "while" K_WIDTH "width" K_WOOD "wood" K_WRINKLES "wrinkles"
 %token K_WRITE "write" K_X "x" K_Y "y" K_YES "yes" K_Z "z"
 
-%type <val> expr sum term unary postfix primary vector full logic rel
+%type <val> expr vector full
 %type <val> colour colour_head colour2 rgb_form kw_colour string opt_num
 %type <val> decl_value arg_value any_id array_value
 %type <list> array_dims array_init init_list
@@ -344,8 +345,16 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
 %type <tok> num_fn str_fn const_kw member rel_op
 %type <node> arg transform_block
 
+/* Lowest first.  OPT_COMMA only ranks the empty optional comma and the
+ * end of an expression below every operator (see %expect above). */
 %precedence OPT_COMMA
-%precedence '+' '-'
+%right '?' ':'
+%left '&' '|'
+%left '<' LE '=' NE GE '>'
+%left '+' '-'
+%left '*' '/'
+%precedence UNARY
+%precedence '.'
 
 %%
 
@@ -798,7 +807,7 @@ colour2:
 ;
 
 colour_head:
-  expr
+  expr %prec OPT_COMMA
 | rgb_form
 | kw_colour
 ;
@@ -806,19 +815,19 @@ colour_head:
 kw_colour:
   K_COLOR colour_item         { $$ = expr_colour_items(L, value_colour(0, 0, 0, 0, 0),
                                                       ast_list_one($2), true); }
-| K_COLOR expr                { $$ = expr_to_colour(L, $2, @2); }
+| K_COLOR expr %prec OPT_COMMA { $$ = expr_to_colour(L, $2, @2); }
 | K_COLOR rgb_form            { $$ = $2; }
 ;
 
 rgb_form:
-  K_RGB expr                  { $$ = expr_rgb(L, K_RGB, $2, @2); }
-| K_RGBF expr                 { $$ = expr_rgb(L, K_RGBF, $2, @2); }
-| K_RGBT expr                 { $$ = expr_rgb(L, K_RGBT, $2, @2); }
-| K_RGBFT expr                { $$ = expr_rgb(L, K_RGBFT, $2, @2); }
-| K_SRGB expr                 { $$ = expr_rgb(L, K_SRGB, $2, @2); }
-| K_SRGBF expr                { $$ = expr_rgb(L, K_SRGBF, $2, @2); }
-| K_SRGBT expr                { $$ = expr_rgb(L, K_SRGBT, $2, @2); }
-| K_SRGBFT expr               { $$ = expr_rgb(L, K_SRGBFT, $2, @2); }
+  K_RGB expr %prec OPT_COMMA { $$ = expr_rgb(L, K_RGB, $2, @2); }
+| K_RGBF expr %prec OPT_COMMA { $$ = expr_rgb(L, K_RGBF, $2, @2); }
+| K_RGBT expr %prec OPT_COMMA { $$ = expr_rgb(L, K_RGBT, $2, @2); }
+| K_RGBFT expr %prec OPT_COMMA { $$ = expr_rgb(L, K_RGBFT, $2, @2); }
+| K_SRGB expr %prec OPT_COMMA { $$ = expr_rgb(L, K_SRGB, $2, @2); }
+| K_SRGBF expr %prec OPT_COMMA { $$ = expr_rgb(L, K_SRGBF, $2, @2); }
+| K_SRGBT expr %prec OPT_COMMA { $$ = expr_rgb(L, K_SRGBT, $2, @2); }
+| K_SRGBFT expr %prec OPT_COMMA { $$ = expr_rgb(L, K_SRGBFT, $2, @2); }
 ;
 
 colour_items:
@@ -827,56 +836,21 @@ colour_items:
 ;
 
 colour_item:
-  K_RED expr                  { $$ = ast_new(L, K_RED, @1, 1, V1($2), L1(@2)); }
-| K_GREEN expr                { $$ = ast_new(L, K_GREEN, @1, 1, V1($2), L1(@2)); }
-| K_BLUE expr                 { $$ = ast_new(L, K_BLUE, @1, 1, V1($2), L1(@2)); }
-| K_FILTER expr               { $$ = ast_new(L, K_FILTER, @1, 1, V1($2), L1(@2)); }
-| K_TRANSMIT expr             { $$ = ast_new(L, K_TRANSMIT, @1, 1, V1($2), L1(@2)); }
+  K_RED expr %prec OPT_COMMA { $$ = ast_new(L, K_RED, @1, 1, V1($2), L1(@2)); }
+| K_GREEN expr %prec OPT_COMMA { $$ = ast_new(L, K_GREEN, @1, 1, V1($2), L1(@2)); }
+| K_BLUE expr %prec OPT_COMMA { $$ = ast_new(L, K_BLUE, @1, 1, V1($2), L1(@2)); }
+| K_FILTER expr %prec OPT_COMMA { $$ = ast_new(L, K_FILTER, @1, 1, V1($2), L1(@2)); }
+| K_TRANSMIT expr %prec OPT_COMMA { $$ = ast_new(L, K_TRANSMIT, @1, 1, V1($2), L1(@2)); }
 ;
 
 /* ---- Expressions ----------------------------------------------------- */
 
-/* Arithmetic: unary + - ! bind tightest, then * /, then + -.  Relational,
- * logical and conditional operators exist only inside parentheses (full),
- * which is how POV-Ray tells `<` as "less than" from `<` opening a
- * vector. */
+/* Arithmetic: unary + - ! bind tightest (after the '.' of members), then
+ * * /, then + -; the precedence declarations above say so, which keeps
+ * each number or identifier a single reduction.  Relational, logical and
+ * conditional operators exist only inside parentheses (full), which is
+ * how POV-Ray tells `<` as "less than" from `<` opening a vector. */
 expr:
-  sum %prec OPT_COMMA
-;
-
-sum:
-  term
-| sum '+' term                { $$ = expr_binary(L, '+', $1, $3, @2); }
-| sum '-' term                { $$ = expr_binary(L, '-', $1, $3, @2); }
-;
-
-term:
-  unary
-| term '*' unary              { $$ = expr_binary(L, '*', $1, $3, @2); }
-| term '/' unary              { $$ = expr_binary(L, '/', $1, $3, @2); }
-;
-
-unary:
-  postfix
-| '-' unary                   { $$ = expr_unary(L, '-', $2, @1); }
-| '+' unary                   { $$ = expr_unary(L, '+', $2, @1); }
-| '!' unary                   { $$ = expr_unary(L, '!', $2, @1); }
-;
-
-postfix:
-  primary
-| postfix '.' member          { $$ = expr_member(L, $1, $3, @3); }
-;
-
-member:
-  K_X { $$ = K_X; } | K_Y { $$ = K_Y; } | K_Z { $$ = K_Z; } | K_T { $$ = K_T; }
-| K_U { $$ = K_U; } | K_V { $$ = K_V; } | K_RED { $$ = K_RED; }
-| K_GREEN { $$ = K_GREEN; } | K_BLUE { $$ = K_BLUE; }
-| K_FILTER { $$ = K_FILTER; } | K_TRANSMIT { $$ = K_TRANSMIT; }
-| K_GRAY { $$ = K_GRAY; }
-;
-
-primary:
   NUMBER                      { $$ = value_float($1); }
 | NUM_ID
 | vector
@@ -897,6 +871,22 @@ primary:
     { $$ = eval_trace(L, $3, $5, $7, &$9, @1); }
 | K_TRACE '(' OBJECT_ID ',' expr ',' expr ',' NUM_ID ')'
     { sym_id s = L->last_ident; $$ = eval_trace(L, $3, $5, $7, &s, @1); }
+| expr '+' expr               { $$ = expr_binary(L, '+', $1, $3, @2); }
+| expr '-' expr               { $$ = expr_binary(L, '-', $1, $3, @2); }
+| expr '*' expr               { $$ = expr_binary(L, '*', $1, $3, @2); }
+| expr '/' expr               { $$ = expr_binary(L, '/', $1, $3, @2); }
+| '-' expr %prec UNARY        { $$ = expr_unary(L, '-', $2, @1); }
+| '+' expr %prec UNARY        { $$ = expr_unary(L, '+', $2, @1); }
+| '!' expr %prec UNARY        { $$ = expr_unary(L, '!', $2, @1); }
+| expr '.' member             { $$ = expr_member(L, $1, $3, @3); }
+;
+
+member:
+  K_X { $$ = K_X; } | K_Y { $$ = K_Y; } | K_Z { $$ = K_Z; } | K_T { $$ = K_T; }
+| K_U { $$ = K_U; } | K_V { $$ = K_V; } | K_RED { $$ = K_RED; }
+| K_GREEN { $$ = K_GREEN; } | K_BLUE { $$ = K_BLUE; }
+| K_FILTER { $$ = K_FILTER; } | K_TRANSMIT { $$ = K_TRANSMIT; }
+| K_GRAY { $$ = K_GRAY; }
 ;
 
 /* defined(NAME): an identifier of any kind is defined; an undeclared one
@@ -919,19 +909,11 @@ vector:
 ;
 
 full:
-  logic
-| logic '?' full ':' full     { $$ = expr_select(L, $1, $3, $5, @1); }
-;
-
-logic:
-  rel
-| logic '&' rel               { $$ = expr_binary(L, '&', $1, $3, @2); }
-| logic '|' rel               { $$ = expr_binary(L, '|', $1, $3, @2); }
-;
-
-rel:
-  expr
-| rel rel_op expr             { $$ = expr_binary(L, $2, $1, $3, @2); }
+  expr %prec OPT_COMMA
+| full '?' full ':' full      { $$ = expr_select(L, $1, $3, $5, @1); }
+| full '&' full               { $$ = expr_binary(L, '&', $1, $3, @2); }
+| full '|' full               { $$ = expr_binary(L, '|', $1, $3, @2); }
+| full rel_op full %prec '<'  { $$ = expr_binary(L, $2, $1, $3, @2); }
 | string rel_op string        { $$ = expr_binary(L, $2, $1, $3, @2); }
 ;
 

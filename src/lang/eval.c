@@ -3,6 +3,7 @@
 #include "lang/eval.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "lang/expr.h"
@@ -21,6 +22,99 @@ static const double DEG = 3.14159265358979323846 / 180.0;
 static void misplaced(ast *item, const char *block) {
   diag_error(item->loc, "%s cannot be used in %s", lex_token_name(item->kind),
              block);
+}
+
+/* ---- Sharing equal textures -------------------------------------------- */
+
+/* Open addressing over 64-bit hashes; entries are the canonical copies. */
+typedef struct intern_table {
+  const void **slot;
+  uint64_t *hash;
+  size_t n, cap;
+  const void *last; /* the last canonical entity returned */
+} intern_table;
+
+/* Hash of n bytes, eight at a time (the entities are arrays of doubles
+ * and pointers). */
+static uint64_t hash_bytes(const void *p, size_t n, uint64_t h) {
+  const unsigned char *b = p;
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    uint64_t w;
+    memcpy(&w, b + i, 8);
+    h = (h ^ w) * 0x9E3779B97F4A7C15ULL;
+    h ^= h >> 29;
+  }
+  for (; i < n; i++) h = (h ^ b[i]) * 1099511628211ULL;
+  return h;
+}
+
+/* The canonical copy in the scene arena of an entity of `size` bytes
+ * (compared byte for byte: entities are built by copying zeroed or
+ * static ones, so their padding is zero).  p itself may be a temporary
+ * of the statement arena. */
+static const void *intern(lang *L, const void *p, size_t size) {
+  intern_table *t = L->interned;
+  /* the same canonical entity again (a default finish, say) */
+  if (t && p == t->last) return p;
+  if (!t) t = L->interned = xcalloc(1, sizeof *t);
+  if (2 * (t->n + 1) > t->cap) {
+    size_t cap = t->cap ? t->cap * 2 : 1024;
+    const void **slot = xcalloc(cap, sizeof *slot);
+    uint64_t *hash = xcalloc(cap, sizeof *hash);
+    for (size_t i = 0; i < t->cap; i++) {
+      if (!t->slot[i]) continue;
+      size_t j = t->hash[i] & (cap - 1);
+      while (slot[j]) j = (j + 1) & (cap - 1);
+      slot[j] = t->slot[i];
+      hash[j] = t->hash[i];
+    }
+    free(t->slot);
+    free(t->hash);
+    t->slot = slot;
+    t->hash = hash;
+    t->cap = cap;
+  }
+  uint64_t h = hash_bytes(p, size, 1469598103934665603ULL ^ size);
+  size_t j = h & (t->cap - 1);
+  for (; t->slot[j]; j = (j + 1) & (t->cap - 1))
+    if (t->hash[j] == h && memcmp(t->slot[j], p, size) == 0) return t->last = t->slot[j];
+  p = arena_dup(L->mem, p, size);
+  t->slot[j] = p;
+  t->hash[j] = h;
+  t->n++;
+  return t->last = p;
+}
+
+void eval_intern_free(lang *L) {
+  if (!L->interned) return;
+  free(L->interned->slot);
+  free(L->interned->hash);
+  free(L->interned);
+  L->interned = NULL;
+}
+
+static const pigment *keep_pigment(lang *L, const pigment *p) {
+  return p ? intern(L, p, sizeof *p) : NULL;
+}
+
+static const finish *keep_finish(lang *L, const finish *f) {
+  return f ? intern(L, f, sizeof *f) : NULL;
+}
+
+/* A texture built in the statement arena, made permanent: its parts are
+ * shared with any equal ones already in the scene. */
+static texture *keep_texture(lang *L, const texture *t) {
+  if (!t) return NULL;
+  texture copy = *t;
+  copy.next = keep_texture(L, t->next);
+  copy.pigment = keep_pigment(L, t->pigment);
+  copy.finish = keep_finish(L, t->finish);
+  if (t->pattern) {
+    copy.pattern = arena_dup(L->mem, t->pattern, sizeof *t->pattern);
+    return arena_dup(L->mem, &copy, sizeof copy);
+  }
+  return (texture *)intern(L, &copy, sizeof copy);
 }
 
 /* ---- Transformations ------------------------------------------------- */
@@ -92,7 +186,7 @@ value eval_transform_value(lang *L, ast *node) {
 /* pigment { [PIGMENT_ID | COLOR] [TRANSFORMATIONS] }, starting from base
  * (POV-Ray modifies the pigment already there). */
 static const pigment *eval_pigment(lang *L, ast *node, const pigment *base) {
-  pigment *p = arena_dup(L->mem, base ? base : L->default_pigment, sizeof *p);
+  pigment *p = arena_dup(&L->ast_mem, base ? base : L->default_pigment, sizeof *p);
   for (ast *it = node->kids; it; it = it->next) {
     xform t;
     if (it->kind == AST_IDENT) {
@@ -109,7 +203,7 @@ static const pigment *eval_pigment(lang *L, ast *node, const pigment *base) {
 
 value eval_pigment_value(lang *L, ast *node) {
   value v = {.kind = VAL_PIGMENT};
-  v.u.pig = eval_pigment(L, node, NULL);
+  v.u.pig = keep_pigment(L, eval_pigment(L, node, NULL));
   return v;
 }
 
@@ -178,19 +272,19 @@ static void eval_finish_item(lang *L, ast *it, finish *f) {
 }
 
 static const finish *eval_finish(lang *L, ast *node, const finish *base) {
-  finish *f = arena_dup(L->mem, base ? base : L->default_finish, sizeof *f);
+  finish *f = arena_dup(&L->ast_mem, base ? base : L->default_finish, sizeof *f);
   for (ast *it = node->kids; it; it = it->next) eval_finish_item(L, it, f);
   return f;
 }
 
 value eval_finish_value(lang *L, ast *node) {
   value v = {.kind = VAL_FINISH};
-  v.u.fin = eval_finish(L, node, NULL);
+  v.u.fin = keep_finish(L, eval_finish(L, node, NULL));
   return v;
 }
 
 static texture *texture_new(lang *L) {
-  texture *t = ARENA_NEW(L->mem, texture);
+  texture *t = ARENA_NEW(&L->ast_mem, texture);
   t->pigment = L->default_pigment;
   t->finish = L->default_finish;
   return t;
@@ -198,14 +292,14 @@ static texture *texture_new(lang *L) {
 
 static texture *texture_copy_layers(lang *L, const texture *src) {
   if (!src) return NULL;
-  texture *t = arena_dup(L->mem, src, sizeof *t);
+  texture *t = arena_dup(&L->ast_mem, src, sizeof *t);
   t->next = texture_copy_layers(L, src->next);
   return t;
 }
 
 static void texture_move(lang *L, texture *t, const xform *x) {
   for (; t; t = t->next) {
-    xform *p = ARENA_NEW(L->mem, xform);
+    xform *p = ARENA_NEW(&L->ast_mem, xform);
     if (t->pattern)
       *p = *t->pattern;
     else
@@ -244,12 +338,12 @@ static texture *eval_texture(lang *L, ast *node) {
 
 value eval_texture_value(lang *L, ast *node) {
   value v = {.kind = VAL_TEXTURE};
-  v.u.tex = eval_texture(L, node);
+  v.u.tex = keep_texture(L, eval_texture(L, node));
   return v;
 }
 
 static const interior *eval_interior(lang *L, ast *node, const interior *base) {
-  interior *in = arena_dup(L->mem, base ? base : &interior_default, sizeof *in);
+  interior *in = arena_dup(&L->ast_mem, base ? base : &interior_default, sizeof *in);
   for (ast *it = node->kids; it; it = it->next) {
     switch (it->kind) {
     case AST_IDENT: *in = *it->v[0].u.inter; break;
@@ -265,7 +359,7 @@ static const interior *eval_interior(lang *L, ast *node, const interior *base) {
 
 value eval_interior_value(lang *L, ast *node) {
   value v = {.kind = VAL_INTERIOR};
-  v.u.inter = eval_interior(L, node, NULL);
+  v.u.inter = intern(L, eval_interior(L, node, NULL), sizeof(interior));
   return v;
 }
 
@@ -286,7 +380,7 @@ static texture *own_texture(lang *L, object *o) {
   if (!o->tex) {
     o->tex = texture_new(L);
   } else {
-    texture *t = arena_dup(L->mem, o->tex, sizeof *t);
+    texture *t = arena_dup(&L->ast_mem, o->tex, sizeof *t);
     o->tex = t;
   }
   return o->tex;
@@ -483,8 +577,8 @@ static void eval_clip_or_bound(lang *L, object *o, ast *it) {
   uint32_t n = 0;
   if (it->kids && (it->kids->kind == K_BOUNDED_BY || it->kids->kind == K_CLIPPED_BY)) {
     bool from_clip = it->kids->kind == K_CLIPPED_BY;
-    list = from_clip ? o->clip : o->bound;
-    n = from_clip ? o->n_clip : o->n_bound;
+    list = !o->more ? NULL : from_clip ? o->more->clip : o->more->bound;
+    n = from_clip ? object_n_clip(o) : object_n_bound(o);
     if (!n)
       diag_error(it->loc, "%s refers to %s, which this object does not have yet",
                  lex_keyword_name(it->kind), from_clip ? "clipped_by" : "bounded_by");
@@ -497,12 +591,13 @@ static void eval_clip_or_bound(lang *L, object *o, ast *it) {
       if (ob && ob->ops) list[n++] = ob;
     }
   }
+  if (!o->more) o->more = ARENA_NEW(L->mem, object_more);
   if (clip) {
-    o->clip = list;
-    o->n_clip = n;
+    o->more->clip = list;
+    o->more->n_clip = n;
   } else {
-    o->bound = list;
-    o->n_bound = n;
+    o->more->bound = list;
+    o->more->n_bound = n;
   }
 }
 
@@ -540,6 +635,8 @@ static object *eval_object(lang *L, ast *node) {
     else
       eval_object_mod(L, o, it);
   }
+  o->tex = keep_texture(L, o->tex);
+  if (o->interior) o->interior = (interior *)intern(L, o->interior, sizeof *o->interior);
   return o;
 }
 
@@ -694,7 +791,7 @@ static void eval_global_settings(lang *L, ast *node) {
         diag_error(it->vloc[0], "max_trace_level must be in 1..%d",
                    SCENE_MAX_TRACE_LEVEL_LIMIT);
       else
-        s->max_trace_level = m < 1 ? 1 : (int)m;
+        s->max_trace_level = !(m >= 1) ? 1 : value_to_int(m);
       break;
     }
     case K_ADC_BAILOUT: s->adc_bailout = item_float(L, it); break;
@@ -770,7 +867,7 @@ value eval_array(lang *L, srcloc at, ast_list dims, ast *init) {
 value eval_dimension_size(lang *L, value array, value dim, srcloc at) {
   double d = expr_get_float(L, &dim, at, "the dimension");
   const varray *a = array.u.arr;
-  int i = (int)d;
+  int i = value_to_int(d);
   if (i < 1 || i > a->ndims) {
     diag_error(at, "dimension_size: the array has %d dimension%s, not %g",
                a->ndims, a->ndims == 1 ? "" : "s", d);
@@ -832,13 +929,15 @@ void eval_default(lang *L, ast *node) {
   switch (node->kind) {
   case K_TEXTURE: {
     texture *t = eval_texture(L, node);
-    L->default_pigment = t->pigment;
-    L->default_finish = (finish *)t->finish;
+    L->default_pigment = keep_pigment(L, t->pigment);
+    L->default_finish = (finish *)keep_finish(L, t->finish);
     break;
   }
-  case K_PIGMENT: L->default_pigment = eval_pigment(L, node, L->default_pigment); break;
+  case K_PIGMENT:
+    L->default_pigment = keep_pigment(L, eval_pigment(L, node, L->default_pigment));
+    break;
   case K_FINISH:
-    L->default_finish = (finish *)eval_finish(L, node, L->default_finish);
+    L->default_finish = (finish *)keep_finish(L, eval_finish(L, node, L->default_finish));
     break;
   }
   L->default_texture = NULL;
@@ -849,7 +948,7 @@ void eval_default(lang *L, ast *node) {
 static void give_default_texture(lang *L, object *o) {
   for (uint32_t i = 0; i < o->n_kids; i++) give_default_texture(L, o->kids[i]);
   if (o->tex || !o->ops || o->n_kids) return;
-  if (!L->default_texture) L->default_texture = texture_new(L);
+  if (!L->default_texture) L->default_texture = keep_texture(L, texture_new(L));
   o->tex = L->default_texture;
 }
 

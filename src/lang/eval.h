@@ -39,6 +39,9 @@ void eval_default(struct lang *L, ast *node);
  * nearest to it. */
 void eval_undeclared(struct lang *L, srcloc at);
 
+/* Frees the table of shared textures at the end of a parse. */
+void eval_intern_free(struct lang *L);
+
 /* The scene-wide settings that follow from the whole parse (gamma). */
 void eval_finish_scene(struct lang *L);
 

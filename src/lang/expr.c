@@ -335,12 +335,12 @@ static double fn_seed(double n) {
     rnd.cap = rnd.cap ? rnd.cap * 2 : 16;
     rnd.state = xrealloc(rnd.state, rnd.cap * sizeof *rnd.state);
   }
-  rnd.state[rnd.n] = (uint32_t)(int64_t)n;
+  rnd.state[rnd.n] = (uint32_t)value_to_long(n);
   return (double)rnd.n++;
 }
 
 static bool fn_rand(double stream, double *out) {
-  if (stream < 0 || stream >= (double)rnd.n) return false;
+  if (!(stream >= 0 && stream < (double)rnd.n)) return false;
   uint32_t *s = &rnd.state[(size_t)stream];
   *s = *s * 1812433253u + 12345u;
   *out = (double)*s / 4294967295.0;
@@ -438,7 +438,11 @@ static bool check_args(const builtin *b, srcloc at, ast **argv, int argc) {
 
 /* str(A, L, P) and the components of vstr. */
 static int format_float(char *buf, size_t size, double a, int len, int prec) {
+  /* the result is cut to the buffer anyway: keep printf from building more */
   if (prec < 0) prec = 6;
+  if (prec > 300) prec = 300;
+  if (len > 300) len = 300;
+  if (len < -300) len = -300;
   if (len < 0) return snprintf(buf, size, "%0*.*f", -len, prec, a);
   return snprintf(buf, size, "%*.*f", len, prec, a);
 }
@@ -466,13 +470,13 @@ static value call_string(lang *L, int fn, srcloc at, ast **argv, int argc) {
     return r;
   }
   case K_STR:
-    format_float(buf, sizeof buf, a->u.v[0], (int)argv[1]->v[0].u.v[0],
-                 (int)argv[2]->v[0].u.v[0]);
+    format_float(buf, sizeof buf, a->u.v[0], value_to_int(argv[1]->v[0].u.v[0]),
+                 value_to_int(argv[2]->v[0].u.v[0]));
     return string_result(L, buf);
   case K_CHR: {
-    int c = (int)a->u.v[0];
+    int c = value_to_int(a->u.v[0]);
     if (c < 1 || c > 127) {
-      diag_error(at, "chr(%d): the character must be in 1..127", c);
+      diag_error(at, "chr(%g): the character must be in 1..127", a->u.v[0]);
       return string_result(L, "");
     }
     buf[0] = (char)c;
@@ -481,7 +485,7 @@ static value call_string(lang *L, int fn, srcloc at, ast **argv, int argc) {
   }
   case K_SUBSTR: {
     const vstring *s = a->u.str;
-    long p = (long)argv[1]->v[0].u.v[0], n = (long)argv[2]->v[0].u.v[0];
+    long p = value_to_long(argv[1]->v[0].u.v[0]), n = value_to_long(argv[2]->v[0].u.v[0]);
     if (p < 1 || n < 0 || p + n - 1 > (long)s->len) {
       diag_error(at, "substr(\"%s\", %ld, %ld) reaches outside the string",
                  s->s, p, n);
@@ -499,7 +503,7 @@ static value call_string(lang *L, int fn, srcloc at, ast **argv, int argc) {
     return r;
   }
   case K_VSTR: {
-    int n = (int)a->u.v[0];
+    int n = value_to_int(a->u.v[0]);
     if (n < 2) n = 2;
     if (n > 5) n = 5;
     const value *v = &argv[1]->v[0];
@@ -510,7 +514,7 @@ static value call_string(lang *L, int fn, srcloc at, ast **argv, int argc) {
     double c[5];
     value_components(v, n, c);
     const vstring *sep = argv[2]->v[0].u.str;
-    int len = (int)argv[3]->v[0].u.v[0], prec = (int)argv[4]->v[0].u.v[0];
+    int len = value_to_int(argv[3]->v[0].u.v[0]), prec = value_to_int(argv[4]->v[0].u.v[0]);
     size_t used = 0;
     for (int i = 0; i < n && used < sizeof buf - 64; i++) {
       if (i) used += (size_t)snprintf(buf + used, sizeof buf - used, "%s", sep->s);
@@ -557,9 +561,6 @@ static value call_vector(lang *L, int fn, srcloc at, ast **argv) {
   return value_vec3(a);
 }
 
-static long to_int(double v) {
-  return (long)v;
-}
 
 static value call_number(lang *L, int fn, srcloc at, ast **argv, int argc) {
   double a = argc > 0 && argv[0]->v[0].kind == VAL_FLOAT ? argv[0]->v[0].u.v[0] : 0;
@@ -609,9 +610,9 @@ static value call_number(lang *L, int fn, srcloc at, ast **argv, int argc) {
   case K_BITWISE_AND:
   case K_BITWISE_OR:
   case K_BITWISE_XOR: {
-    long r = to_int(a);
+    long r = value_to_long(a);
     for (int i = 1; i < argc; i++) {
-      long x = to_int(argv[i]->v[0].u.v[0]);
+      long x = value_to_long(argv[i]->v[0].u.v[0]);
       r = fn == K_BITWISE_AND ? (r & x) : fn == K_BITWISE_OR ? (r | x) : (r ^ x);
     }
     return value_float((double)r);

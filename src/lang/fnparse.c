@@ -151,7 +151,7 @@ value fnp_define(lang *L, fn_node *body, srcloc at) {
 value fnp_internal(lang *L, value number, srcloc at) {
   double n = expr_get_float(L, &number, at, "internal()");
   value v = {.kind = VAL_NONE};
-  const fn_code *code = fn_internal(L->mem, (int)n, at);
+  const fn_code *code = fn_internal(L->mem, value_to_int(n), at);
   if (!code) {
     diag_error(at, "there is no internal function %g", n);
     return v;

@@ -93,6 +93,7 @@ static void run(parse_job *job) {
   L.parses[0].start = START_SCENE;
   parser_run(&L);
   eval_finish_scene(&L);
+  eval_intern_free(&L);
   for (int i = 0; i < L.n_files; i++)
     if (L.files[i]->fp) fclose(L.files[i]->fp);
   free(L.files);

@@ -98,6 +98,9 @@ typedef struct lang {
   finish *default_finish;
   const pigment *default_pigment;
   texture *default_texture; /* made from the two above when first needed */
+  /* textures, pigments and finishes with the same contents are stored
+   * once (a scene of a million spheres of one colour has one texture) */
+  struct intern_table *interned;
   /* files opened by #fopen, closed when the parse ends */
   struct vfile **files;
   int n_files;

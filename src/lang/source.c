@@ -544,7 +544,7 @@ static bool array_index(lang *L, const varray *a, sym_id name, srcloc at,
     value v;
     if (!lang_parse_nested(L, START_INDEX, &v, NULL)) return false;
     double i = expr_get_float(L, &v, iat, "an array index");
-    if (i < 0 || i >= a->dims[d]) {
+    if (!(i >= 0 && i < a->dims[d])) {
       diag_error(iat, "index %g is out of range for %s: dimension %d has "
                  "%u elements (0 to %u)", i, sym_name(name), d + 1, a->dims[d],
                  a->dims[d] - 1);
@@ -823,7 +823,7 @@ static void write_binary(FILE *fp, int kind, double v) {
   double r = floor(v + 0.5);
   if (r < lo) r = lo;
   if (r > hi) r = hi;
-  uint32_t u = (uint32_t)(int64_t)r;
+  uint32_t u = (uint32_t)value_to_long(r);
   for (int i = 0; i < bytes; i++) {
     int shift = big ? 8 * (bytes - 1 - i) : 8 * i;
     fputc((int)((u >> shift) & 0xff), fp);

@@ -93,6 +93,18 @@ static inline value value_vec3(vec3 a) {
   return value_vector(3, c);
 }
 value value_colour(double r, double g, double b, double f, double t);
+/* A user's number as an integer, truncated toward zero and saturated to the
+   range of long (NaN becomes 0): the conversion a cast would leave undefined. */
+static inline long value_to_long(double d) {
+  if (!(d == d)) return 0;
+  if (d >= 9.2e18) return 9200000000000000000L;
+  if (d <= -9.2e18) return -9200000000000000000L;
+  return (long)d;
+}
+static inline int value_to_int(double d) {
+  long l = value_to_long(d);
+  return l > 2147483647L ? 2147483647 : l < -2147483647L ? -2147483647 : (int)l;
+}
 static inline bool value_is_numeric(const value *v) {
   return v->kind == VAL_FLOAT || v->kind == VAL_VECTOR ||
          v->kind == VAL_COLOUR;

@@ -38,7 +38,7 @@ static void add_unbounded(flat *f, const object *o) {
  * by one (POV-Ray's split_union, on by default).  A union that is
  * clipped, bounded or inverted acts as a whole and stays one object. */
 static void flatten(flat *f, arena *mem, object *o) {
-  bool plain = !o->n_clip && !o->n_bound && !(o->flags & OBJ_INVERSE);
+  bool plain = !object_n_clip(o) && !object_n_bound(o) && !(o->flags & OBJ_INVERSE);
   if (o->ops == &union_ops && plain) {
     for (uint32_t i = 0; i < o->n_kids; i++) flatten(f, mem, o->kids[i]);
     return;

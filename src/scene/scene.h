@@ -88,6 +88,22 @@ enum object_flags {
 };
 
 typedef struct object object;
+
+/* The parts of an object few objects have, kept apart so that the common
+ * object stays small (a scene may hold millions). */
+typedef struct object_more {
+  /* clipped_by: only the surface inside all of these is kept */
+  object **clip;
+  uint32_t n_clip;
+  /* bounded_by: the object is tested only by rays that meet these */
+  object **bound;
+  uint32_t n_bound;
+  /* CSG: the children's world boxes (prepare fills them; unbounded
+   * children have the flag below) */
+  bbox *kid_box;
+  uint8_t *kid_unbounded;
+} object_more;
+
 struct object {
   const struct shape_ops *ops;
   void *shape;      /* the shape's own data, in object space */
@@ -98,21 +114,19 @@ struct object {
   object **kids;    /* CSG children */
   uint32_t n_kids;
   uint32_t flags;
-  /* clipped_by: only the surface inside all of these is kept */
-  object **clip;
-  uint32_t n_clip;
-  /* bounded_by: the object is tested only by rays that meet these */
-  object **bound;
-  uint32_t n_bound;
-  /* CSG: the children's world boxes (prepare fills them; unbounded
-   * children have an empty box and the flag below) */
-  bbox *kid_box;
-  uint8_t *kid_unbounded;
   /* order in the prepared scene: of two hits at the same distance the
-   * object that came first in the scene wins (the tie rule) */
+   * object that came later in the scene wins (the tie rule) */
   uint32_t id;
+  object_more *more; /* NULL for most objects */
   srcloc loc;
 };
+
+static inline uint32_t object_n_clip(const object *o) {
+  return o->more ? o->more->n_clip : 0;
+}
+static inline uint32_t object_n_bound(const object *o) {
+  return o->more ? o->more->n_bound : 0;
+}
 
 /* ---- Camera ----------------------------------------------------------- */
 

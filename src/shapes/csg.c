@@ -111,8 +111,8 @@ static int by_t(const void *a, const void *b) {
 /* Does the ray meet child i's world box (in [tmin, tmax])? */
 static bool meets_box(const object *o, uint32_t i, const ray *r, double tmin,
                       double tmax) {
-  if (!o->kid_box || o->kid_unbounded[i]) return true;
-  const bbox *b = &o->kid_box[i];
+  if (!o->more || !o->more->kid_box || o->more->kid_unbounded[i]) return true;
+  const bbox *b = &o->more->kid_box[i];
   stats_bbox();
   double lo[3] = {b->lo.x, b->lo.y, b->lo.z}, hi[3] = {b->hi.x, b->hi.y, b->hi.z};
   double org[3] = {r->o.x, r->o.y, r->o.z}, dir[3] = {r->d.x, r->d.y, r->d.z};
@@ -236,12 +236,14 @@ const shape_ops merge_ops = {SHAPE_MERGE,  merge_intersect, merge_all_hits,
 void csg_prepare(arena *a, object *o) {
   for (uint32_t i = 0; i < o->n_kids; i++) csg_prepare(a, o->kids[i]);
   if (o->ops != &intersection_ops && o->ops != &merge_ops) return;
-  o->kid_box = ARENA_ARRAY(a, bbox, o->n_kids ? o->n_kids : 1);
-  o->kid_unbounded = ARENA_ARRAY(a, uint8_t, o->n_kids ? o->n_kids : 1);
+  if (!o->more) o->more = ARENA_NEW(a, object_more);
+  object_more *m = o->more;
+  m->kid_box = ARENA_ARRAY(a, bbox, o->n_kids ? o->n_kids : 1);
+  m->kid_unbounded = ARENA_ARRAY(a, uint8_t, o->n_kids ? o->n_kids : 1);
   for (uint32_t i = 0; i < o->n_kids; i++) {
     const object *k = o->kids[i];
     /* an inverted child is everywhere but a hole: its box bounds nothing */
-    bool bounded = k->ops && !(k->flags & OBJ_INVERSE) && object_bounds(k, &o->kid_box[i]);
-    o->kid_unbounded[i] = !bounded;
+    bool bounded = k->ops && !(k->flags & OBJ_INVERSE) && object_bounds(k, &m->kid_box[i]);
+    m->kid_unbounded[i] = !bounded;
   }
 }

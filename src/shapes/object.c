@@ -39,10 +39,13 @@ object *object_copy(arena *a, const object *src) {
   if (src->trans) o->trans = arena_dup(a, src->trans, sizeof *src->trans);
   if (src->light) o->light = arena_dup(a, src->light, sizeof *src->light);
   o->kids = copy_list(a, src->kids, src->n_kids);
-  o->clip = copy_list(a, src->clip, src->n_clip);
-  o->bound = copy_list(a, src->bound, src->n_bound);
-  o->kid_box = NULL;
-  o->kid_unbounded = NULL;
+  if (src->more) {
+    o->more = ARENA_NEW(a, object_more);
+    o->more->clip = copy_list(a, src->more->clip, src->more->n_clip);
+    o->more->n_clip = src->more->n_clip;
+    o->more->bound = copy_list(a, src->more->bound, src->more->n_bound);
+    o->more->n_bound = src->more->n_bound;
+  }
   return o;
 }
 
@@ -79,8 +82,8 @@ void object_transform(arena *a, object *o, const xform *t) {
   if (o->tex && !texture_is_plain(o->tex))
     o->tex = texture_transformed(a, o->tex, t);
   if (o->light) light_transform(o->light, t);
-  for (uint32_t i = 0; i < o->n_clip; i++) object_transform(a, o->clip[i], t);
-  for (uint32_t i = 0; i < o->n_bound; i++) object_transform(a, o->bound[i], t);
+  for (uint32_t i = 0; i < object_n_clip(o); i++) object_transform(a, o->more->clip[i], t);
+  for (uint32_t i = 0; i < object_n_bound(o); i++) object_transform(a, o->more->bound[i], t);
   if (o->n_kids) {
     for (uint32_t i = 0; i < o->n_kids; i++) object_transform(a, o->kids[i], t);
     return;
@@ -99,10 +102,11 @@ void object_transform(arena *a, object *o, const xform *t) {
  * start inside one, cannot meet the object. */
 static bool passes_bound(const object *o, const ray *r, double tmin,
                          double tmax) {
-  for (uint32_t i = 0; i < o->n_bound; i++) {
+  for (uint32_t i = 0; i < o->more->n_bound; i++) {
     hit h;
-    if (object_inside(o->bound[i], v3_madd(r->o, r->d, tmin)) ||
-        object_intersect(o->bound[i], r, tmin, tmax, &h))
+    const object *b = o->more->bound[i];
+    if (object_inside(b, v3_madd(r->o, r->d, tmin)) ||
+        object_intersect(b, r, tmin, tmax, &h))
       return true;
   }
   return false;
@@ -110,8 +114,8 @@ static bool passes_bound(const object *o, const ray *r, double tmin,
 
 /* clipped_by: the point must be inside every clipping object. */
 static bool inside_clip(const object *o, vec3 p) {
-  for (uint32_t i = 0; i < o->n_clip; i++)
-    if (!object_inside(o->clip[i], p)) return false;
+  for (uint32_t i = 0; i < o->more->n_clip; i++)
+    if (!object_inside(o->more->clip[i], p)) return false;
   return true;
 }
 
@@ -138,8 +142,8 @@ static int clipped_hits(const object *o, const ray *r, double tmin,
 
 bool object_intersect(const object *o, const ray *r, double tmin, double tmax,
                       hit *h) {
-  if (o->n_bound && !passes_bound(o, r, tmin, tmax)) return false;
-  if (o->n_clip) {
+  if (object_n_bound(o) && !passes_bound(o, r, tmin, tmax)) return false;
+  if (object_n_clip(o)) {
     bool found = clipped_hits(o, r, tmin, tmax, h, 1) == 1;
     shape_count_test(o->ops->kind, found);
     return found;
@@ -158,9 +162,9 @@ bool object_intersect(const object *o, const ray *r, double tmin, double tmax,
 
 int object_all_hits(const object *o, const ray *r, double tmin, double tmax,
                     hit *out, int max) {
-  if (o->n_bound && !passes_bound(o, r, tmin, tmax)) return 0;
+  if (object_n_bound(o) && !passes_bound(o, r, tmin, tmax)) return 0;
   for (int i = 0; i < max; i++) out[i].obj = NULL;
-  int n = o->n_clip ? clipped_hits(o, r, tmin, tmax, out, max)
+  int n = object_n_clip(o) ? clipped_hits(o, r, tmin, tmax, out, max)
                     : raw_all_hits(o, r, tmin, tmax, out, max);
   shape_count_test(o->ops->kind, n > 0);
   /* CSG nodes name the child hit; a primitive's hits are its own */
@@ -208,7 +212,7 @@ vec3 object_normal(const object *o, vec3 p, const hit *h) {
 }
 
 bool object_inside(const object *o, vec3 p) {
-  bool in = (!o->n_clip || inside_clip(o, p)) &&
+  bool in = (!object_n_clip(o) || inside_clip(o, p)) &&
             o->ops->inside(o, o->trans ? xform_inv_point(o->trans, p) : p);
   return (o->flags & OBJ_INVERSE) ? !in : in;
 }
@@ -228,11 +232,11 @@ static bool list_bounds(object *const *list, uint32_t n, bbox *b) {
 bool object_bounds(const object *o, bbox *b) {
   if (!o->ops) return false;
   if (o->flags & OBJ_INVERSE) return false; /* everything outside a hole */
-  if (o->n_bound) return list_bounds(o->bound, o->n_bound, b);
+  if (object_n_bound(o)) return list_bounds(o->more->bound, o->more->n_bound, b);
   bool bounded = o->ops->bounds(o, b);
   if (bounded && o->trans) *b = bbox_transform(b, &o->trans->fwd);
   bbox cb;
-  if (o->n_clip && list_bounds(o->clip, o->n_clip, &cb)) {
+  if (object_n_clip(o) && list_bounds(o->more->clip, o->more->n_clip, &cb)) {
     *b = bounded ? bbox_intersect(*b, cb) : cb;
     bounded = true;
   }
