@@ -17,7 +17,9 @@
 #include "lang/lex.h"
 #include "lang/diag.h"
 #include "lang/srcfile.h"
+#include "lang/symtab.h"
 #include "parser.h"
+#include "util/arena.h"
 
 /* Lexing stops reporting after this many errors in one file: a binary
  * file given as a scene would otherwise print one message per byte. */
@@ -41,6 +43,7 @@ struct lex_state {
 #define OFF() ((uint32_t)(yytext - yyextra->base))
 
 static void emit(struct lex_state *s, int kind, uint32_t off);
+static void number(struct lex_state *s, const char *text, uint32_t off);
 static void lex_error(struct lex_state *s, uint32_t off, const char *msg);
 static void word(struct lex_state *s, const char *text, size_t len,
                  uint32_t off);
@@ -70,7 +73,7 @@ ID      [A-Za-z_][A-Za-z0-9_]*
 [ \t\r\n\f\v]+       { }
 
 {DIGIT}+("."{DIGIT}*)?{EXP}? |
-"."{DIGIT}+{EXP}?    { emit(yyextra, NUMBER, OFF()); }
+"."{DIGIT}+{EXP}?    { number(yyextra, yytext, OFF()); }
 
 \"([^"\\\n]|\\.)*\"  { emit(yyextra, STRING, OFF()); }
 \"([^"\\\n]|\\.)*    { lex_error(yyextra, OFF(),
@@ -96,17 +99,38 @@ ID      [A-Za-z_][A-Za-z0-9_]*
 
 %%
 
-static void emit(struct lex_state *s, int kind, uint32_t off) {
+static void emit_packed(struct lex_state *s, int kind, uint32_t aux, uint32_t off) {
   srcfile *f = s->file;
   if (f->n_tok == s->cap) {
     s->cap = s->cap ? s->cap * 2 : 1024;
-    f->kind = realloc(f->kind, s->cap * sizeof *f->kind);
-    f->pos = realloc(f->pos, s->cap * sizeof *f->pos);
-    if (!f->kind || !f->pos) abort();
+    f->kind = xrealloc(f->kind, s->cap * sizeof *f->kind);
+    f->pos = xrealloc(f->pos, s->cap * sizeof *f->pos);
   }
-  f->kind[f->n_tok] = (uint16_t)kind;
+  f->kind[f->n_tok] = (uint32_t)kind | aux << TOK_KIND_BITS;
   f->pos[f->n_tok] = off;
   f->n_tok++;
+}
+
+static void emit(struct lex_state *s, int kind, uint32_t off) {
+  emit_packed(s, kind, 0, off);
+}
+
+/* Numbers are decoded once, here, so that loops and macros replaying the
+ * token do not parse its text again. */
+static void number(struct lex_state *s, const char *text, uint32_t off) {
+  double v = lex_number(text, NULL);
+  srcfile *f = s->file;
+  uint32_t aux = 0;
+  if (v < (double)(TOK_INT - 1) && v == (double)(uint32_t)v) {
+    aux = TOK_INT | (uint32_t)v;
+  } else if (f->n_nums + 1 < TOK_INT) {
+    uint32_t n = f->n_nums;
+    if (n == 0 || (n >= 64 && (n & (n - 1)) == 0))
+      f->nums = xrealloc(f->nums, (n ? 2 * n : 64) * sizeof *f->nums);
+    f->nums[f->n_nums++] = v;
+    aux = f->n_nums;
+  }
+  emit_packed(s, NUMBER, aux, off);
 }
 
 static void lex_error(struct lex_state *s, uint32_t off, const char *msg) {
@@ -120,7 +144,12 @@ static void lex_error(struct lex_state *s, uint32_t off, const char *msg) {
 static void word(struct lex_state *s, const char *text, size_t len,
                  uint32_t off) {
   int kw = lex_keyword(text, len);
-  emit(s, kw ? kw : IDENT, off);
+  if (kw) {
+    emit(s, kw, off);
+    return;
+  }
+  sym_id sym = sym_intern(text, len);
+  emit_packed(s, IDENT, sym + 1 < TOK_INT ? sym + 1 : 0, off);
 }
 
 static void directive(struct lex_state *s, const char *text, size_t len,

@@ -10,6 +10,7 @@
 
 #include "lang/lang.h"
 #include "lang/lex.h"
+#include "lang/srcfile.h"
 #include "math/xform.h"
 #include "parser.h"
 
@@ -378,10 +379,19 @@ static const builtin builtins[] = {
     {K_VSTR, "fvsff"},     {K_DATETIME, "f?s"},
 };
 
+_Static_assert(sizeof builtins / sizeof *builtins < 255, "builtin index fits a byte");
+
 static const builtin *find_builtin(int token) {
-  for (size_t i = 0; i < sizeof builtins / sizeof *builtins; i++)
-    if (builtins[i].token == token) return &builtins[i];
-  return NULL;
+  /* index + 1 of each token's entry, filled on the first call */
+  static uint8_t by_token[1 << TOK_KIND_BITS];
+  static bool filled;
+  if (!filled) {
+    for (size_t i = 0; i < sizeof builtins / sizeof *builtins; i++)
+      by_token[builtins[i].token] = (uint8_t)(i + 1);
+    filled = true;
+  }
+  if (token < 0 || token >= (int)sizeof by_token || !by_token[token]) return NULL;
+  return &builtins[by_token[token] - 1];
 }
 
 static const char *fn_name(int token) {

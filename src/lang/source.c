@@ -120,7 +120,7 @@ srcloc source_here(lang *L) {
  * frame ends first. */
 static int raw_peek(lang *L, uint32_t n) {
   frame *f = top(L);
-  return f->pos + n < f->end ? f->file->kind[f->pos + n] : 0;
+  return f->pos + n < f->end ? tok_kind(f->file->kind[f->pos + n]) : 0;
 }
 
 static int raw_next(lang *L, srcloc *at) {
@@ -130,7 +130,7 @@ static int raw_next(lang *L, srcloc *at) {
     return 0;
   }
   *at = loc_of(f, f->pos);
-  return f->file->kind[f->pos++];
+  return tok_kind(f->file->kind[f->pos++]);
 }
 
 static sym_id ident_at(srcloc at) {
@@ -217,7 +217,7 @@ static int skip_block(lang *L, srcloc opened, const char *what, skip_mode mode) 
   frame *f = top(L);
   int depth = 0;
   while (f->pos < f->end) {
-    int k = f->file->kind[f->pos++];
+    int k = tok_kind(f->file->kind[f->pos++]);
     switch (k) {
     case D_IF: case D_IFDEF: case D_IFNDEF: case D_WHILE: case D_FOR:
     case D_SWITCH: case D_MACRO:
@@ -445,14 +445,14 @@ static bool clause_matches(lang *L, int kind, srcloc at, double tested,
 /* Skips a parenthesised condition without evaluating it. */
 static void skip_parens(lang *L, srcloc at) {
   frame *f = top(L);
-  if (f->pos >= f->end || f->file->kind[f->pos] != '(') {
+  if (f->pos >= f->end || tok_kind(f->file->kind[f->pos]) != '(') {
     diag_error(at, "expected '(' after the directive");
     L->aborted = true;
     return;
   }
   int depth = 0;
   while (f->pos < f->end) {
-    int k = f->file->kind[f->pos++];
+    int k = tok_kind(f->file->kind[f->pos++]);
     if (k == '(') depth++;
     if (k == ')' && --depth == 0) return;
   }
@@ -1307,7 +1307,8 @@ int source_next(lang *L, void *lvalp, srcloc *loc) {
       continue;
     }
     uint32_t i = f->pos++;
-    int kind = f->file->kind[i];
+    uint32_t word = f->file->kind[i];
+    int kind = tok_kind(word);
     *loc = loc_of(f, i);
     s->last = *loc;
     if (kind >= D_BREAK && kind <= D_WRITE) {
@@ -1335,10 +1336,17 @@ int source_next(lang *L, void *lvalp, srcloc *loc) {
     case '}':
       if (L->n_open_braces) L->n_open_braces--;
       return kind;
-    case NUMBER: lval->num = lex_number(f->file->text + loc->off, NULL); return NUMBER;
+    case NUMBER: {
+      uint32_t a = tok_aux(word);
+      lval->num = a & TOK_INT ? (double)(a & ~(uint32_t)TOK_INT)
+                  : a         ? f->file->nums[a - 1]
+                              : lex_number(f->file->text + loc->off, NULL);
+      return NUMBER;
+    }
     case STRING: return deliver_string(L, f->file, *loc, lval);
     case IDENT: {
-      sym_id sym = ident_at(*loc);
+      uint32_t a = tok_aux(word);
+      sym_id sym = a ? a - 1 : ident_at(*loc);
       L->last_ident = sym;
       binding *b = sym_lookup(sym);
       if (!b) {

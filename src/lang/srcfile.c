@@ -171,6 +171,7 @@ void srcfile_free_all(void) {
     free(f->line_start);
     free(f->kind);
     free(f->pos);
+    free(f->nums);
     free(f);
   }
   free(reg.files);

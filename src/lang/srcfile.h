@@ -22,11 +22,27 @@ typedef struct srcfile {
   uint32_t len;
   uint32_t *line_start; /* offsets of line starts, computed on demand */
   uint32_t n_lines;
-  uint16_t *kind; /* token kinds; the last is 0 (end of file) */
+  /* Token kinds (the last is 0, end of file), with a decoded value packed
+     above TOK_KIND_BITS for identifiers and numbers: see tok_kind(). */
+  uint32_t *kind;
   uint32_t *pos;  /* token start offsets */
   uint32_t n_tok; /* including the end token */
+  double *nums;   /* values of the numbers that are not small integers */
+  uint32_t n_nums;
   bool lexed_ok;
 } srcfile;
+
+/* A token's packed word: the kind in the low bits; for IDENT, above them,
+ * the symbol + 1; for NUMBER, either TOK_INT with a small non-negative
+ * integer value, or the index + 1 of its value in nums.  0 above the kind
+ * means "decode the text" (too many symbols or numbers to pack). */
+enum {
+  TOK_KIND_BITS = 10,
+  TOK_AUX_BITS = 32 - TOK_KIND_BITS,
+  TOK_INT = 1u << (TOK_AUX_BITS - 1),
+};
+static inline int tok_kind(uint32_t w) { return (int)(w & ((1u << TOK_KIND_BITS) - 1)); }
+static inline uint32_t tok_aux(uint32_t w) { return w >> TOK_KIND_BITS; }
 
 /* Reads and lexes path.  Returns NULL when the file cannot be read (the
  * caller reports that, since it knows who asked).  Lexical errors are

@@ -12,6 +12,7 @@
 #include "lang/diag.h"
 #include "lang/lex.h"
 #include "lang/srcfile.h"
+#include "lang/symtab.h"
 #include "parser.h"
 
 /* Messages go to a memory stream so that tests can read them. */
@@ -44,16 +45,46 @@ static const char *messages(void) {
 static void expect_kinds(srcfile *f, const int *kinds, int n) {
   assert_int_equal(f->n_tok, n + 1);
   for (int i = 0; i < n; i++)
-    if (f->kind[i] != kinds[i])
-      fail_msg("token %d: kind %d (%s), expected %d (%s)", i, f->kind[i],
-               lex_token_name(f->kind[i]), kinds[i], lex_token_name(kinds[i]));
-  assert_int_equal(f->kind[n], 0);
+    if (tok_kind(f->kind[i]) != kinds[i])
+      fail_msg("token %d: kind %d (%s), expected %d (%s)", i,
+               tok_kind(f->kind[i]), lex_token_name(tok_kind(f->kind[i])),
+               kinds[i], lex_token_name(kinds[i]));
+  assert_int_equal(tok_kind(f->kind[n]), 0);
+}
+
+/* The value packed with a NUMBER token, as the source reads it back. */
+static double packed_number(const srcfile *f, uint32_t i) {
+  uint32_t a = tok_aux(f->kind[i]);
+  assert_int_not_equal(a, 0);
+  return a & TOK_INT ? (double)(a & ~(uint32_t)TOK_INT) : f->nums[a - 1];
+}
+
+static void numbers_and_names_decoded_once(void **state) {
+  (void)state;
+  srcfile *f = srcfile_from_string(
+      "t.pov", "0 7 2097150 2097151 1e300 .25 3.0 4294967296 Foo_1 Foo_1 bar");
+  const double want[] = {0, 7, 2097150, 2097151, 1e300, .25, 3.0, 4294967296.0};
+  for (uint32_t i = 0; i < 8; i++) {
+    assert_int_equal(tok_kind(f->kind[i]), NUMBER);
+    assert_true(packed_number(f, i) == want[i]);
+    assert_true(packed_number(f, i) == lex_number(f->text + f->pos[i], NULL));
+  }
+  /* integers below 2^21 - 1 are packed inline, the rest kept aside */
+  assert_true(tok_aux(f->kind[2]) & TOK_INT);
+  assert_false(tok_aux(f->kind[3]) & TOK_INT);
+  assert_false(tok_aux(f->kind[5]) & TOK_INT);
+  assert_int_equal(tok_kind(f->kind[8]), IDENT);
+  assert_int_equal(tok_aux(f->kind[8]), sym_intern("Foo_1", 5) + 1);
+  assert_int_equal(tok_aux(f->kind[9]), tok_aux(f->kind[8]));
+  assert_int_equal(tok_aux(f->kind[10]), sym_intern("bar", 3) + 1);
 }
 
 static void keywords_and_punctuation(void **state) {
   (void)state;
-  srcfile *f = srcfile_from_string("t.pov", "sphere { <0, 1.5e2>, .5 } // done\n");
-  const int want[] = {K_SPHERE, '{', '<', NUMBER, ',', NUMBER, '>', ',', NUMBER, '}'};
+  srcfile *f =
+      srcfile_from_string("t.pov", "sphere { <0, 1.5e2>, .5 } // done\n");
+  const int want[] = {K_SPHERE, '{', '<', NUMBER, ',',
+                      NUMBER,   '>', ',', NUMBER, '}'};
   expect_kinds(f, want, 10);
   assert_true(f->lexed_ok);
   assert_int_equal(f->pos[3], 10); /* "0" */
@@ -63,23 +94,26 @@ static void keywords_and_punctuation(void **state) {
 
 static void british_spelling_and_identifiers(void **state) {
   (void)state;
-  srcfile *f = srcfile_from_string("t.pov", "colour color Colour fade_colour My_Thing2");
+  srcfile *f =
+      srcfile_from_string("t.pov", "colour color Colour fade_colour My_Thing2");
   const int want[] = {K_COLOR, K_COLOR, IDENT, K_FADE_COLOR, IDENT};
   expect_kinds(f, want, 5);
 }
 
 static void directives_and_operators(void **state) {
   (void)state;
-  srcfile *f = srcfile_from_string("t.pov", "#declare A=1; # if (A<=2 & A!=3) #end");
-  const int want[] = {D_DECLARE, IDENT, '=', NUMBER, ';', D_IF, '(', IDENT, LE,
-                      NUMBER, '&', IDENT, NE, NUMBER, ')', D_END};
+  srcfile *f =
+      srcfile_from_string("t.pov", "#declare A=1; # if (A<=2 & A!=3) #end");
+  const int want[] = {D_DECLARE, IDENT,  '=', NUMBER, ';', D_IF,   '(', IDENT,
+                      LE,        NUMBER, '&', IDENT,  NE,  NUMBER, ')', D_END};
   expect_kinds(f, want, 16);
 }
 
 /* POV-Ray's block comments nest. */
 static void nested_comments(void **state) {
   (void)state;
-  srcfile *f = srcfile_from_string("t.pov", "a /* x /* y */ still comment */ b");
+  srcfile *f =
+      srcfile_from_string("t.pov", "a /* x /* y */ still comment */ b");
   const int want[] = {IDENT, IDENT};
   expect_kinds(f, want, 2);
   assert_int_equal(f->pos[1], 32);
@@ -87,8 +121,10 @@ static void nested_comments(void **state) {
 
 static void numbers_decode_exactly(void **state) {
   (void)state;
-  const char *cases[] = {"0.1", "3.14159265358979323846", "1e-300", "12345678901234567890",
-                         "7.", ".25e1", "1e400"};
+  const char *cases[] = {"0.1",    "3.14159265358979323846",
+                         "1e-300", "12345678901234567890",
+                         "7.",     ".25e1",
+                         "1e400"};
   for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
     size_t len;
     double v = lex_number(cases[i], &len);
@@ -121,28 +157,35 @@ static void lexical_errors(void **state) {
 
 static void stray_characters(void **state) {
   (void)state;
-  srcfile *f = srcfile_from_string("bad.pov", "box { 0, 1 } @ \"open\n#frobnicate");
+  srcfile *f =
+      srcfile_from_string("bad.pov", "box { 0, 1 } @ \"open\n#frobnicate");
   assert_false(f->lexed_ok);
-  assert_string_equal(messages(),
-                      "bad.pov:1:14: error: stray character '@'\n"
-                      " box { 0, 1 } @ \"open\n"
-                      "              ^\n"
-                      "bad.pov:1:16: error: string not closed before the end of the line\n"
-                      " box { 0, 1 } @ \"open\n"
-                      "                ^\n"
-                      "bad.pov:2:1: error: unknown directive '#frobnicate'\n"
-                      " #frobnicate\n"
-                      " ^\n");
+  assert_string_equal(
+      messages(),
+      "bad.pov:1:14: error: stray character '@'\n"
+      " box { 0, 1 } @ \"open\n"
+      "              ^\n"
+      "bad.pov:1:16: error: string not closed before the end of the line\n"
+      " box { 0, 1 } @ \"open\n"
+      "                ^\n"
+      "bad.pov:2:1: error: unknown directive '#frobnicate'\n"
+      " #frobnicate\n"
+      " ^\n");
 }
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test_setup_teardown(keywords_and_punctuation, setup, teardown),
-      cmocka_unit_test_setup_teardown(british_spelling_and_identifiers, setup, teardown),
-      cmocka_unit_test_setup_teardown(directives_and_operators, setup, teardown),
+      cmocka_unit_test_setup_teardown(keywords_and_punctuation, setup,
+                                      teardown),
+      cmocka_unit_test_setup_teardown(british_spelling_and_identifiers, setup,
+                                      teardown),
+      cmocka_unit_test_setup_teardown(directives_and_operators, setup,
+                                      teardown),
       cmocka_unit_test_setup_teardown(nested_comments, setup, teardown),
       cmocka_unit_test_setup_teardown(numbers_decode_exactly, setup, teardown),
       cmocka_unit_test_setup_teardown(strings_decode, setup, teardown),
+      cmocka_unit_test_setup_teardown(numbers_and_names_decoded_once, setup,
+                                      teardown),
       cmocka_unit_test_setup_teardown(lexical_errors, setup, teardown),
       cmocka_unit_test_setup_teardown(stray_characters, setup, teardown),
   };
