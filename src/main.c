@@ -64,7 +64,8 @@ static char *output_path(const options *o) {
 /* POV-Ray assumes .pov when the name has no extension and the file is
  * not there as given. */
 static char *input_path(const char *input) {
-  if (exists(input) || strchr(strrchr(input, '/') ? strrchr(input, '/') : input, '.'))
+  if (exists(input) ||
+      strchr(strrchr(input, '/') ? strrchr(input, '/') : input, '.'))
     return xstrdup(input);
   char *p = xmalloc(strlen(input) + 5);
   sprintf(p, "%s.pov", input);
@@ -92,7 +93,8 @@ static int render_and_write(const options *o, scene *s, const char *out,
                             double parse_time) {
   framebuf fb;
   if (!framebuf_init(&fb, o->width, o->height)) {
-    diag_plain(DIAG_ERROR, "out of memory for a %dx%d image", o->width, o->height);
+    diag_plain(DIAG_ERROR, "out of memory for a %dx%d image", o->width,
+               o->height);
     return EXIT_SCENE;
   }
   render_options ro = {o->width, o->height, o->threads,
@@ -153,7 +155,8 @@ int main(int argc, char **argv) {
   if (o.quiet) diag_set_quiet_warnings(true);
   int status = 0;
   char err[1024];
-  if (!o.parse_only && o.file_output && !png_check_writable(out, err, sizeof err)) {
+  if (!o.parse_only && o.file_output &&
+      !png_check_writable(out, err, sizeof err)) {
     diag_plain(DIAG_ERROR, "%s", err);
     status = EXIT_SCENE;
     goto done;
@@ -179,7 +182,8 @@ int main(int argc, char **argv) {
   if (!ok) {
     int n = diag_error_count();
     if (n > 0)
-      fprintf(stderr, "scry: %d error%s; no image written\n", n, n == 1 ? "" : "s");
+      fprintf(stderr, "scry: %d error%s; no image written\n", n,
+              n == 1 ? "" : "s");
     status = EXIT_SCENE;
   } else if (!o.parse_only) {
     status = render_and_write(&o, &s, out, parse_time);

@@ -14,7 +14,7 @@
 /* Traversal stack.  Below BVH_SAH_DEPTH levels the build halves instead
  * of using the SAH, so a tree is at most BVH_SAH_DEPTH + log2(n) deep,
  * well inside the stack. */
-#define BVH_STACK 128
+#define BVH_STACK     128
 #define BVH_SAH_DEPTH 64
 
 typedef struct build {
@@ -35,7 +35,8 @@ static uint32_t new_node(build *bd) {
 
 /* Float box that contains the double box. */
 static void store_box(bvh_node *n, const bbox *b) {
-  double lo[3] = {b->lo.x, b->lo.y, b->lo.z}, hi[3] = {b->hi.x, b->hi.y, b->hi.z};
+  double lo[3] = {b->lo.x, b->lo.y, b->lo.z},
+         hi[3] = {b->hi.x, b->hi.y, b->hi.z};
   for (int i = 0; i < 3; i++) {
     float l = (float)lo[i], h = (float)hi[i];
     if ((double)l > lo[i]) l = nextafterf(l, -INFINITY);
@@ -60,7 +61,8 @@ static bool find_split(build *bd, uint32_t first, uint32_t n, const bbox *cb,
     double lo = v3_comp(cb->lo, axis), hi = v3_comp(cb->hi, axis);
     if (hi - lo <= 0) continue;
     bin bins[SAH_BINS];
-    for (int i = 0; i < SAH_BINS; i++) bins[i].box = bbox_empty(), bins[i].count = 0;
+    for (int i = 0; i < SAH_BINS; i++)
+      bins[i].box = bbox_empty(), bins[i].count = 0;
     double scale = SAH_BINS / (hi - lo);
     for (uint32_t i = first; i < first + n; i++) {
       uint32_t o = bd->idx[i];
@@ -90,9 +92,10 @@ static bool find_split(build *bd, uint32_t first, uint32_t n, const bbox *cb,
       acc = bbox_union(acc, bins[i].box);
       cnt += bins[i].count;
       if (cnt == 0 || right_count[i + 1] == 0) continue;
-      double cost = SAH_TRAVERSAL_COST + (bbox_area(&acc) * cnt +
-                                          right_area[i + 1] * right_count[i + 1]) *
-                                             inv_area;
+      double cost =
+          SAH_TRAVERSAL_COST +
+          (bbox_area(&acc) * cnt + right_area[i + 1] * right_count[i + 1]) *
+              inv_area;
       if (cost < best) {
         best = cost;
         *axis_out = axis;
@@ -174,8 +177,10 @@ static uint32_t build_node(build *bd, uint32_t first, uint32_t n, int depth) {
        * object, which bounds the depth by log2(n) */
       axis = 0;
       vec3 d = v3_sub(cb.hi, cb.lo);
-      if (d.y > d.x && d.y >= d.z) axis = 1;
-      else if (d.z > d.x && d.z > d.y) axis = 2;
+      if (d.y > d.x && d.y >= d.z)
+        axis = 1;
+      else if (d.z > d.x && d.z > d.y)
+        axis = 2;
       left = n / 2;
       select_kth(bd, first, n, left, axis);
     }
@@ -198,8 +203,9 @@ void bvh_build(bvh *b, const object *const *objs, const bbox *boxes,
                uint32_t n) {
   memset(b, 0, sizeof *b);
   if (n == 0) return;
-  build bd = {boxes, xmalloc(n * sizeof(vec3)), xmalloc(n * sizeof(uint32_t)),
-              NULL, 0, 0};
+  build bd = {
+      boxes, xmalloc(n * sizeof(vec3)), xmalloc(n * sizeof(uint32_t)), NULL, 0,
+      0};
   for (uint32_t i = 0; i < n; i++) {
     bd.centres[i] = bbox_centre(&boxes[i]);
     bd.idx[i] = i;

@@ -45,19 +45,22 @@ typedef struct origin {
 static void report(const origin *at, const char *fmt, const char *a,
                    const char *b, bool warning) {
   if (at && at->file)
-    fprintf(stderr, "%s:%d: %s: ", at->file, at->line, warning ? "warning" : "error");
+    fprintf(stderr, "%s:%d: %s: ", at->file, at->line,
+            warning ? "warning" : "error");
   else
     fprintf(stderr, "scry: %s: ", warning ? "warning" : "error");
   fprintf(stderr, fmt, a, b);
   fputc('\n', stderr);
 }
 
-static bool bad(const origin *at, const char *fmt, const char *a, const char *b) {
+static bool bad(const origin *at, const char *fmt, const char *a,
+                const char *b) {
   report(at, fmt, a, b, false);
   return false;
 }
 
-static void warn(const origin *at, const char *fmt, const char *a, const char *b) {
+static void warn(const origin *at, const char *fmt, const char *a,
+                 const char *b) {
   report(at, fmt, a, b, true);
 }
 
@@ -76,8 +79,8 @@ static char *unquote(char *s) {
   return s;
 }
 
-static bool parse_int(const origin *at, const char *what, const char *s, int min,
-                      int *out) {
+static bool parse_int(const origin *at, const char *what, const char *s,
+                      int min, int *out) {
   char *end;
   errno = 0;
   long v = strtol(s, &end, 10);
@@ -114,7 +117,8 @@ static void add_lib_path(options *o, const char *p) {
       free(path);
       return;
     }
-  o->lib_paths = xrealloc(o->lib_paths, (size_t)(o->n_lib_paths + 1) * sizeof *o->lib_paths);
+  o->lib_paths = xrealloc(o->lib_paths,
+                          (size_t)(o->n_lib_paths + 1) * sizeof *o->lib_paths);
   o->lib_paths[o->n_lib_paths++] = path;
 }
 
@@ -139,8 +143,10 @@ static bool add_declare(options *o, const origin *at, const char *spec) {
     free(name);
     return false;
   }
-  o->declare_names = xrealloc(o->declare_names, (size_t)(o->n_declares + 1) * sizeof(char *));
-  o->declare_values = xrealloc(o->declare_values, (size_t)(o->n_declares + 1) * sizeof(double));
+  o->declare_names =
+      xrealloc(o->declare_names, (size_t)(o->n_declares + 1) * sizeof(char *));
+  o->declare_values =
+      xrealloc(o->declare_values, (size_t)(o->n_declares + 1) * sizeof(double));
   o->declare_names[o->n_declares] = name;
   o->declare_values[o->n_declares] = v;
   o->n_declares++;
@@ -148,17 +154,22 @@ static bool add_declare(options *o, const origin *at, const char *spec) {
 }
 
 /* +F[type][bits]: scry writes PNG only. */
-static bool set_file_type(options *o, const origin *at, const char *t, bool on) {
+static bool set_file_type(options *o, const origin *at, const char *t,
+                          bool on) {
   o->file_output = on;
   if (!*t) return true;
   if (toupper((unsigned char)t[0]) != 'N')
-    return bad(at, "output file type '%s' is not supported; scry writes PNG (N)%s", t, "");
+    return bad(at,
+               "output file type '%s' is not supported; scry writes PNG (N)%s",
+               t, "");
   if (t[1] && strcmp(t + 1, "8") != 0)
-    warn(at, "PNG bit depth '%s' is not supported; writing 8 bits%s", t + 1, "");
+    warn(at, "PNG bit depth '%s' is not supported; writing 8 bits%s", t + 1,
+         "");
   return true;
 }
 
-static bool ini_file(options *o, const char *spec, int depth, const origin *from);
+static bool ini_file(options *o, const char *spec, int depth,
+                     const origin *from);
 
 /* One +X / -X switch (letters are case-insensitive; the value follows with
  * no space). */
@@ -193,8 +204,20 @@ static bool parse_switch(options *o, const char *arg, const origin *at) {
     return *v1 ? parse_double(at, "+J", v1, &o->jitter_amount) : true;
   case 'F': return set_file_type(o, at, v1, on);
   case 'V': o->stats = on; return true;
-  case 'D': case 'P': case 'X': case 'Q': case 'G': case 'K': case 'B': case 'C':
-  case 'E': case 'S': case 'Z': case 'N': case 'T': case 'Y':
+  case 'D':
+  case 'P':
+  case 'X':
+  case 'Q':
+  case 'G':
+  case 'K':
+  case 'B':
+  case 'C':
+  case 'E':
+  case 'S':
+  case 'Z':
+  case 'N':
+  case 'T':
+  case 'Y':
     return true; /* display, pause, quality, streams... no effect here */
   }
   warn(at, "unknown switch '%s' ignored%s", arg, "");
@@ -202,42 +225,80 @@ static bool parse_switch(options *o, const char *arg, const origin *at) {
 }
 
 typedef enum ini_key {
-  INI_INPUT, INI_OUTPUT, INI_WIDTH, INI_HEIGHT, INI_ANTIALIAS, INI_AA_THRESHOLD,
-  INI_AA_DEPTH, INI_AA_METHOD, INI_JITTER, INI_JITTER_AMOUNT, INI_LIBRARY_PATH,
-  INI_FILE_TYPE, INI_TO_FILE, INI_VERBOSE, INI_THREADS, INI_DECLARE, INI_IGNORED,
+  INI_INPUT,
+  INI_OUTPUT,
+  INI_WIDTH,
+  INI_HEIGHT,
+  INI_ANTIALIAS,
+  INI_AA_THRESHOLD,
+  INI_AA_DEPTH,
+  INI_AA_METHOD,
+  INI_JITTER,
+  INI_JITTER_AMOUNT,
+  INI_LIBRARY_PATH,
+  INI_FILE_TYPE,
+  INI_TO_FILE,
+  INI_VERBOSE,
+  INI_THREADS,
+  INI_DECLARE,
+  INI_IGNORED,
 } ini_key;
 
 static const struct {
   const char *name;
   ini_key key;
 } ini_keys[] = {
-    {"Input_File_Name", INI_INPUT},       {"Output_File_Name", INI_OUTPUT},
-    {"Width", INI_WIDTH},                 {"Height", INI_HEIGHT},
-    {"Antialias", INI_ANTIALIAS},         {"Antialias_Threshold", INI_AA_THRESHOLD},
-    {"Antialias_Depth", INI_AA_DEPTH},    {"Sampling_Method", INI_AA_METHOD},
-    {"Jitter", INI_JITTER},               {"Jitter_Amount", INI_JITTER_AMOUNT},
-    {"Library_Path", INI_LIBRARY_PATH},   {"Output_File_Type", INI_FILE_TYPE},
-    {"Output_to_File", INI_TO_FILE},      {"Verbose", INI_VERBOSE},
-    {"Work_Threads", INI_THREADS},        {"Declare", INI_DECLARE},
+    {"Input_File_Name", INI_INPUT},
+    {"Output_File_Name", INI_OUTPUT},
+    {"Width", INI_WIDTH},
+    {"Height", INI_HEIGHT},
+    {"Antialias", INI_ANTIALIAS},
+    {"Antialias_Threshold", INI_AA_THRESHOLD},
+    {"Antialias_Depth", INI_AA_DEPTH},
+    {"Sampling_Method", INI_AA_METHOD},
+    {"Jitter", INI_JITTER},
+    {"Jitter_Amount", INI_JITTER_AMOUNT},
+    {"Library_Path", INI_LIBRARY_PATH},
+    {"Output_File_Type", INI_FILE_TYPE},
+    {"Output_to_File", INI_TO_FILE},
+    {"Verbose", INI_VERBOSE},
+    {"Work_Threads", INI_THREADS},
+    {"Declare", INI_DECLARE},
     /* accepted, with no effect on a file render */
-    {"Display", INI_IGNORED},             {"Pause_When_Done", INI_IGNORED},
-    {"Quality", INI_IGNORED},             {"Bounding", INI_IGNORED},
-    {"Bounding_Threshold", INI_IGNORED},  {"Display_Gamma", INI_IGNORED},
-    {"File_Gamma", INI_IGNORED},          {"Bits_Per_Color", INI_IGNORED},
-    {"Render_Block_Size", INI_IGNORED},   {"Antialias_Gamma", INI_IGNORED},
-    {"Test_Abort", INI_IGNORED},          {"Test_Abort_Count", INI_IGNORED},
-    {"All_Console", INI_IGNORED},         {"Debug_Console", INI_IGNORED},
-    {"Fatal_Console", INI_IGNORED},       {"Render_Console", INI_IGNORED},
-    {"Statistic_Console", INI_IGNORED},   {"Warning_Console", INI_IGNORED},
-    {"Warning_Level", INI_IGNORED},       {"Preview_Start_Size", INI_IGNORED},
-    {"Preview_End_Size", INI_IGNORED},    {"Draw_Vistas", INI_IGNORED},
-    {"Light_Buffer", INI_IGNORED},        {"Vista_Buffer", INI_IGNORED},
-    {"Split_Unions", INI_IGNORED},        {"Remove_Bounds", INI_IGNORED},
-    {"Create_Ini", INI_IGNORED},          {"Continue_Trace", INI_IGNORED},
-    {"Output_File_Buffer", INI_IGNORED},  {"Histogram_Type", INI_IGNORED},
+    {"Display", INI_IGNORED},
+    {"Pause_When_Done", INI_IGNORED},
+    {"Quality", INI_IGNORED},
+    {"Bounding", INI_IGNORED},
+    {"Bounding_Threshold", INI_IGNORED},
+    {"Display_Gamma", INI_IGNORED},
+    {"File_Gamma", INI_IGNORED},
+    {"Bits_Per_Color", INI_IGNORED},
+    {"Render_Block_Size", INI_IGNORED},
+    {"Antialias_Gamma", INI_IGNORED},
+    {"Test_Abort", INI_IGNORED},
+    {"Test_Abort_Count", INI_IGNORED},
+    {"All_Console", INI_IGNORED},
+    {"Debug_Console", INI_IGNORED},
+    {"Fatal_Console", INI_IGNORED},
+    {"Render_Console", INI_IGNORED},
+    {"Statistic_Console", INI_IGNORED},
+    {"Warning_Console", INI_IGNORED},
+    {"Warning_Level", INI_IGNORED},
+    {"Preview_Start_Size", INI_IGNORED},
+    {"Preview_End_Size", INI_IGNORED},
+    {"Draw_Vistas", INI_IGNORED},
+    {"Light_Buffer", INI_IGNORED},
+    {"Vista_Buffer", INI_IGNORED},
+    {"Split_Unions", INI_IGNORED},
+    {"Remove_Bounds", INI_IGNORED},
+    {"Create_Ini", INI_IGNORED},
+    {"Continue_Trace", INI_IGNORED},
+    {"Output_File_Buffer", INI_IGNORED},
+    {"Histogram_Type", INI_IGNORED},
 };
 
-static bool ini_option(options *o, const char *key, char *value, const origin *at) {
+static bool ini_option(options *o, const char *key, char *value,
+                       const origin *at) {
   value = unquote(value);
   for (size_t i = 0; i < sizeof ini_keys / sizeof *ini_keys; i++) {
     if (strcasecmp(key, ini_keys[i].name) != 0) continue;
@@ -247,16 +308,21 @@ static bool ini_option(options *o, const char *key, char *value, const origin *a
     case INI_WIDTH: return parse_int(at, "Width", value, 1, &o->width);
     case INI_HEIGHT: return parse_int(at, "Height", value, 1, &o->height);
     case INI_ANTIALIAS: o->antialias = parse_bool(value); return true;
-    case INI_AA_THRESHOLD: return parse_double(at, "Antialias_Threshold", value, &o->aa_threshold);
-    case INI_AA_DEPTH: return parse_int(at, "Antialias_Depth", value, 1, &o->aa_depth);
-    case INI_AA_METHOD: return parse_int(at, "Sampling_Method", value, 1, &o->aa_method);
+    case INI_AA_THRESHOLD:
+      return parse_double(at, "Antialias_Threshold", value, &o->aa_threshold);
+    case INI_AA_DEPTH:
+      return parse_int(at, "Antialias_Depth", value, 1, &o->aa_depth);
+    case INI_AA_METHOD:
+      return parse_int(at, "Sampling_Method", value, 1, &o->aa_method);
     case INI_JITTER: o->jitter = parse_bool(value); return true;
-    case INI_JITTER_AMOUNT: return parse_double(at, "Jitter_Amount", value, &o->jitter_amount);
+    case INI_JITTER_AMOUNT:
+      return parse_double(at, "Jitter_Amount", value, &o->jitter_amount);
     case INI_LIBRARY_PATH: add_lib_path(o, value); return true;
     case INI_FILE_TYPE: return set_file_type(o, at, value, o->file_output);
     case INI_TO_FILE: o->file_output = parse_bool(value); return true;
     case INI_VERBOSE: o->stats = parse_bool(value); return true;
-    case INI_THREADS: return parse_int(at, "Work_Threads", value, 1, &o->threads);
+    case INI_THREADS:
+      return parse_int(at, "Work_Threads", value, 1, &o->threads);
     case INI_DECLARE: return add_declare(o, at, value);
     case INI_IGNORED: return true;
     }
@@ -299,7 +365,8 @@ static bool ini_line(options *o, char *line, int depth, const origin *at) {
 }
 
 /* "file.ini", "file.ini[Section]", or "file" (".ini" assumed). */
-static bool ini_file(options *o, const char *spec, int depth, const origin *from) {
+static bool ini_file(options *o, const char *spec, int depth,
+                     const origin *from) {
   if (depth > INI_MAX_DEPTH)
     return bad(from, "INI files nested more than 10 deep at '%s'%s", spec, "");
   char *path = xstrdup(spec), *section = NULL;
@@ -355,10 +422,12 @@ static int long_option(options *o, int argc, char **argv, int i) {
   const char *eq = strchr(arg, '=');
   size_t n = eq ? (size_t)(eq - arg) : strlen(arg);
   static const char *const with_value[] = {
-      "output", "width", "height", "include-path", "threads", "max-loop", "declare"};
+      "output",  "width",    "height", "include-path",
+      "threads", "max-loop", "declare"};
   bool needs = false;
   for (size_t k = 0; k < sizeof with_value / sizeof *with_value; k++)
-    if (strlen(with_value[k]) == n && !strncmp(arg, with_value[k], n)) needs = true;
+    if (strlen(with_value[k]) == n && !strncmp(arg, with_value[k], n))
+      needs = true;
   const char *value = NULL;
   int used = 1;
   if (needs) {
@@ -377,22 +446,34 @@ static int long_option(options *o, int argc, char **argv, int i) {
   }
 #define IS(name) (strlen(name) == n && !strncmp(arg, name, n))
   bool ok = true;
-  if (IS("output")) set_string(&o->output, value);
-  else if (IS("width")) ok = parse_int(NULL, "--width", value, 1, &o->width);
-  else if (IS("height")) ok = parse_int(NULL, "--height", value, 1, &o->height);
-  else if (IS("include-path")) add_lib_path(o, value);
-  else if (IS("threads")) ok = parse_int(NULL, "--threads", value, 1, &o->threads);
-  else if (IS("declare")) ok = add_declare(o, NULL, value);
+  if (IS("output"))
+    set_string(&o->output, value);
+  else if (IS("width"))
+    ok = parse_int(NULL, "--width", value, 1, &o->width);
+  else if (IS("height"))
+    ok = parse_int(NULL, "--height", value, 1, &o->height);
+  else if (IS("include-path"))
+    add_lib_path(o, value);
+  else if (IS("threads"))
+    ok = parse_int(NULL, "--threads", value, 1, &o->threads);
+  else if (IS("declare"))
+    ok = add_declare(o, NULL, value);
   else if (IS("max-loop")) {
     int v;
     ok = parse_int(NULL, "--max-loop", value, 1, &v);
     o->loop_limit = v;
-  } else if (IS("quiet")) o->quiet = true;
-  else if (IS("stats")) o->stats = true;
-  else if (IS("parse-only")) o->parse_only = true;
-  else if (IS("dump-ast")) o->dump_ast = true;
-  else if (IS("help")) o->help = true;
-  else if (IS("version")) o->version = true;
+  } else if (IS("quiet"))
+    o->quiet = true;
+  else if (IS("stats"))
+    o->stats = true;
+  else if (IS("parse-only"))
+    o->parse_only = true;
+  else if (IS("dump-ast"))
+    o->dump_ast = true;
+  else if (IS("help"))
+    o->help = true;
+  else if (IS("version"))
+    o->version = true;
   else {
     bad(NULL, "unknown option '%s' (try --help)", argv[i], "");
     return 0;
@@ -432,10 +513,12 @@ void options_usage(FILE *out) {
       "Renders a POV-Ray 3.7 scene to a PNG image (SCENE's name with .png,\n"
       "in the current folder, unless +O says otherwise).\n"
       "\n"
-      "POV-Ray switches and INI options (a povray command line works as it is):\n"
+      "POV-Ray switches and INI options (a povray command line works as it "
+      "is):\n"
       "  +I<file>        scene file (Input_File_Name)\n"
       "  +O<file>        output PNG (Output_File_Name)\n"
-      "  +W<n> +H<n>     image width and height (Width, Height); default 800x600\n"
+      "  +W<n> +H<n>     image width and height (Width, Height); default "
+      "800x600\n"
       "  +A[<t>] -A      anti-aliasing on, with threshold t (Antialias)\n"
       "  +L<path>        add an include folder (Library_Path); repeatable\n"
       "  +WT<n>          worker threads (Work_Threads); default one per core\n"
@@ -450,7 +533,8 @@ void options_usage(FILE *out) {
       "  --quiet                no progress, no warnings\n"
       "  --stats                parse, build and render times; rays and tests\n"
       "  --parse-only           check the scene and exit\n"
-      "  --dump-ast             print each statement's tree as it is evaluated\n"
+      "  --dump-ast             print each statement's tree as it is "
+      "evaluated\n"
       "  --max-loop N           iterations allowed to one #while or #for\n"
       "  --help, --version\n"
       "\n"

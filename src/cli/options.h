@@ -7,7 +7,7 @@
 #include <stdbool.h>
 #include <stdio.h>
 
-#define OPTIONS_DEFAULT_WIDTH 800
+#define OPTIONS_DEFAULT_WIDTH  800
 #define OPTIONS_DEFAULT_HEIGHT 600
 
 typedef struct options {

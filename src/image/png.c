@@ -39,7 +39,8 @@ bool png_check_writable(const char *path, char *err, size_t errsize) {
 }
 
 static bool write_stream(FILE *fp, const image8 *img) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
   if (!info || setjmp(png_jmpbuf(png))) {
@@ -107,7 +108,8 @@ bool png_read_rgb8(const char *path, image8 *img, char *err, size_t errsize) {
     snprintf(err, errsize, "cannot read '%s': %s", path, strerror(errno));
     return false;
   }
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
   png_infop info = png ? png_create_info_struct(png) : NULL;
   png_bytep *volatile rows = NULL;
   img->px = NULL;
@@ -126,7 +128,8 @@ bool png_read_rgb8(const char *path, image8 *img, char *err, size_t errsize) {
   png_set_strip_alpha(png);
   png_set_gray_to_rgb(png);
   png_read_update_info(png, info);
-  int w = (int)png_get_image_width(png, info), h = (int)png_get_image_height(png, info);
+  int w = (int)png_get_image_width(png, info),
+      h = (int)png_get_image_height(png, info);
   if (!image8_init(img, w, h)) png_error(png, "out of memory");
   rows = malloc((size_t)h * sizeof *rows);
   if (!rows) png_error(png, "out of memory");

@@ -24,7 +24,7 @@ struct ast {
   srcloc loc;
   value *v;
   srcloc *vloc; /* where each argument starts */
-  ast *kids; /* items in source order */
+  ast *kids;    /* items in source order */
   ast *next;
 };
 

@@ -78,7 +78,8 @@ static const void *intern(lang *L, const void *p, size_t size) {
   uint64_t h = hash_bytes(p, size, 1469598103934665603ULL ^ size);
   size_t j = h & (t->cap - 1);
   for (; t->slot[j]; j = (j + 1) & (t->cap - 1))
-    if (t->hash[j] == h && memcmp(t->slot[j], p, size) == 0) return t->last = t->slot[j];
+    if (t->hash[j] == h && memcmp(t->slot[j], p, size) == 0)
+      return t->last = t->slot[j];
   p = arena_dup(L->mem, p, size);
   t->slot[j] = p;
   t->hash[j] = h;
@@ -126,7 +127,8 @@ static vec3 safe_scale(vec3 s, srcloc at) {
   bool fixed = false;
   for (int i = 0; i < 3; i++)
     if (c[i] == 0) c[i] = 1, fixed = true;
-  if (fixed) diag_warning(at, "scale by 0 ignored in that direction (treated as 1)");
+  if (fixed)
+    diag_warning(at, "scale by 0 ignored in that direction (treated as 1)");
   return v3(c[0], c[1], c[2]);
 }
 
@@ -186,7 +188,8 @@ value eval_transform_value(lang *L, ast *node) {
 /* pigment { [PIGMENT_ID | COLOR] [TRANSFORMATIONS] }, starting from base
  * (POV-Ray modifies the pigment already there). */
 static const pigment *eval_pigment(lang *L, ast *node, const pigment *base) {
-  pigment *p = arena_dup(&L->ast_mem, base ? base : L->default_pigment, sizeof *p);
+  pigment *p =
+      arena_dup(&L->ast_mem, base ? base : L->default_pigment, sizeof *p);
   for (ast *it = node->kids; it; it = it->next) {
     xform t;
     if (it->kind == AST_IDENT) {
@@ -252,7 +255,8 @@ static void eval_finish_item(lang *L, ast *it, finish *f) {
   case K_ROUGHNESS: {
     /* roughness 0 makes a highlight of zero size; POV-Ray warns */
     double r = item_float(L, it);
-    if (r == 0) diag_warning(it->vloc[0], "roughness 0: the specular highlight vanishes");
+    if (r == 0)
+      diag_warning(it->vloc[0], "roughness 0: the specular highlight vanishes");
     f->roughness = r;
     break;
   }
@@ -266,13 +270,16 @@ static void eval_finish_item(lang *L, ast *it, finish *f) {
     }
     break;
   case K_REFLECTION_EXPONENT: f->refl_exponent = item_float(L, it); break;
-  case K_CONSERVE_ENERGY: f->conserve_energy = expr_truth(item_float(L, it)); break;
+  case K_CONSERVE_ENERGY:
+    f->conserve_energy = expr_truth(item_float(L, it));
+    break;
   default: misplaced(it, "a finish"); break;
   }
 }
 
 static const finish *eval_finish(lang *L, ast *node, const finish *base) {
-  finish *f = arena_dup(&L->ast_mem, base ? base : L->default_finish, sizeof *f);
+  finish *f =
+      arena_dup(&L->ast_mem, base ? base : L->default_finish, sizeof *f);
   for (ast *it = node->kids; it; it = it->next) eval_finish_item(L, it, f);
   return f;
 }
@@ -343,7 +350,8 @@ value eval_texture_value(lang *L, ast *node) {
 }
 
 static const interior *eval_interior(lang *L, ast *node, const interior *base) {
-  interior *in = arena_dup(&L->ast_mem, base ? base : &interior_default, sizeof *in);
+  interior *in =
+      arena_dup(&L->ast_mem, base ? base : &interior_default, sizeof *in);
   for (ast *it = node->kids; it; it = it->next) {
     switch (it->kind) {
     case AST_IDENT: *in = *it->v[0].u.inter; break;
@@ -367,10 +375,19 @@ value eval_interior_value(lang *L, ast *node) {
 
 static bool is_object_node(const ast *n) {
   switch (n->kind) {
-  case K_SPHERE: case K_PLANE: case K_BOX: case K_UNION: case K_OBJECT:
-  case K_LIGHT_SOURCE: case K_CYLINDER: case K_CONE: case K_DISC: case K_QUADRIC:
-  case K_MERGE: case K_INTERSECTION: case K_DIFFERENCE:
-    return true;
+  case K_SPHERE:
+  case K_PLANE:
+  case K_BOX:
+  case K_UNION:
+  case K_OBJECT:
+  case K_LIGHT_SOURCE:
+  case K_CYLINDER:
+  case K_CONE:
+  case K_DISC:
+  case K_QUADRIC:
+  case K_MERGE:
+  case K_INTERSECTION:
+  case K_DIFFERENCE: return true;
   }
   return false;
 }
@@ -415,7 +432,9 @@ static void eval_object_mod(lang *L, object *o, ast *it) {
     tx->finish = eval_finish(L, it, tx->finish);
     return;
   }
-  case K_INTERIOR: o->interior = (interior *)eval_interior(L, it, o->interior); return;
+  case K_INTERIOR:
+    o->interior = (interior *)eval_interior(L, it, o->interior);
+    return;
   case K_NO_SHADOW: o->flags |= OBJ_NO_SHADOW; return;
   case K_INVERSE: o->flags ^= OBJ_INVERSE; return;
   case K_NO_IMAGE: set_flag(L, o, it, OBJ_NO_IMAGE); return;
@@ -484,7 +503,8 @@ static object *eval_cone(lang *L, ast *node) {
   snprintf(msg, sizeof msg, "the cap of %s", what);
   vec3 cap = expr_get_vec3(L, &node->v[cap_i], node->vloc[cap_i], msg);
   snprintf(msg, sizeof msg, "a radius of %s", what);
-  double r1 = expr_get_float(L, &node->v[cyl ? 2 : 1], node->vloc[cyl ? 2 : 1], msg);
+  double r1 =
+      expr_get_float(L, &node->v[cyl ? 2 : 1], node->vloc[cyl ? 2 : 1], msg);
   double r2 = cyl ? r1 : expr_get_float(L, &node->v[3], node->vloc[3], msg);
   if (v3_len(v3_sub(cap, base)) < ZERO_LENGTH) {
     diag_error(node->loc, "degenerate %s: its base and cap are the same point",
@@ -497,8 +517,10 @@ static object *eval_cone(lang *L, ast *node) {
 static object *eval_shape(lang *L, ast *node) {
   switch (node->kind) {
   case K_SPHERE: {
-    vec3 c = expr_get_vec3(L, &node->v[0], node->vloc[0], "the centre of a sphere");
-    double r = expr_get_float(L, &node->v[1], node->vloc[1], "the radius of a sphere");
+    vec3 c =
+        expr_get_vec3(L, &node->v[0], node->vloc[0], "the centre of a sphere");
+    double r =
+        expr_get_float(L, &node->v[1], node->vloc[1], "the radius of a sphere");
     if (r < 0) {
       /* POV-Ray draws such a sphere or not depending on its bounding */
       diag_warning(node->vloc[1], "negative sphere radius; using %g", -r);
@@ -507,10 +529,13 @@ static object *eval_shape(lang *L, ast *node) {
     return sphere_new(L->mem, c, r);
   }
   case K_PLANE: {
-    vec3 n = expr_get_vec3(L, &node->v[0], node->vloc[0], "the normal of a plane");
-    double d = expr_get_float(L, &node->v[1], node->vloc[1], "the distance of a plane");
+    vec3 n =
+        expr_get_vec3(L, &node->v[0], node->vloc[0], "the normal of a plane");
+    double d = expr_get_float(L, &node->v[1], node->vloc[1],
+                              "the distance of a plane");
     if (v3_len(n) < ZERO_LENGTH) {
-      diag_error(node->vloc[0], "the normal of a plane cannot be the zero vector");
+      diag_error(node->vloc[0],
+                 "the normal of a plane cannot be the zero vector");
       n = v3(0, 1, 0);
     }
     return plane_new(L->mem, n, d);
@@ -523,14 +548,18 @@ static object *eval_shape(lang *L, ast *node) {
   case K_CYLINDER:
   case K_CONE: return eval_cone(L, node);
   case K_DISC: {
-    vec3 c = expr_get_vec3(L, &node->v[0], node->vloc[0], "the centre of a disc");
-    vec3 n = expr_get_vec3(L, &node->v[1], node->vloc[1], "the normal of a disc");
-    double r = expr_get_float(L, &node->v[2], node->vloc[2], "the radius of a disc");
+    vec3 c =
+        expr_get_vec3(L, &node->v[0], node->vloc[0], "the centre of a disc");
+    vec3 n =
+        expr_get_vec3(L, &node->v[1], node->vloc[1], "the normal of a disc");
+    double r =
+        expr_get_float(L, &node->v[2], node->vloc[2], "the radius of a disc");
     double hole = node->n > 3 ? expr_get_float(L, &node->v[3], node->vloc[3],
                                                "the hole radius of a disc")
                               : 0;
     if (v3_len(n) < ZERO_LENGTH) {
-      diag_error(node->vloc[1], "the normal of a disc cannot be the zero vector");
+      diag_error(node->vloc[1],
+                 "the normal of a disc cannot be the zero vector");
       n = v3(0, 1, 0);
     }
     return disc_new(L->mem, c, n, r, hole);
@@ -538,10 +567,12 @@ static object *eval_shape(lang *L, ast *node) {
   case K_QUADRIC: {
     double c[10];
     for (int i = 0; i < 3; i++) {
-      vec3 v = expr_get_vec3(L, &node->v[i], node->vloc[i], "quadric coefficients");
+      vec3 v =
+          expr_get_vec3(L, &node->v[i], node->vloc[i], "quadric coefficients");
       c[i * 3] = v.x, c[i * 3 + 1] = v.y, c[i * 3 + 2] = v.z;
     }
-    c[9] = expr_get_float(L, &node->v[3], node->vloc[3], "the quadric's constant");
+    c[9] =
+        expr_get_float(L, &node->v[3], node->vloc[3], "the quadric's constant");
     return quadric_new(L->mem, c);
   }
   }
@@ -552,7 +583,7 @@ static object *eval_shape(lang *L, ast *node) {
  * children come first (the grammar guarantees it).  A difference is an
  * intersection with every child after the first inverted, as in POV-Ray. */
 static object *eval_csg(lang *L, ast *node, ast **mods) {
-  const shape_ops *ops = node->kind == K_UNION    ? &union_ops
+  const shape_ops *ops = node->kind == K_UNION   ? &union_ops
                          : node->kind == K_MERGE ? &merge_ops
                                                  : &intersection_ops;
   object *o = csg_new(L->mem, ops);
@@ -564,7 +595,8 @@ static object *eval_csg(lang *L, ast *node, ast **mods) {
     csg_add(L->mem, o, k);
   }
   if (o->n_kids == 0 && node->kind != K_UNION)
-    diag_warning(node->loc, "%s with no objects is empty", lex_keyword_name(node->kind));
+    diag_warning(node->loc, "%s with no objects is empty",
+                 lex_keyword_name(node->kind));
   *mods = it;
   return o;
 }
@@ -575,13 +607,15 @@ static void eval_clip_or_bound(lang *L, object *o, ast *it) {
   bool clip = it->kind == K_CLIPPED_BY;
   object **list = NULL;
   uint32_t n = 0;
-  if (it->kids && (it->kids->kind == K_BOUNDED_BY || it->kids->kind == K_CLIPPED_BY)) {
+  if (it->kids &&
+      (it->kids->kind == K_BOUNDED_BY || it->kids->kind == K_CLIPPED_BY)) {
     bool from_clip = it->kids->kind == K_CLIPPED_BY;
     list = !o->more ? NULL : from_clip ? o->more->clip : o->more->bound;
     n = from_clip ? object_n_clip(o) : object_n_bound(o);
     if (!n)
-      diag_error(it->loc, "%s refers to %s, which this object does not have yet",
-                 lex_keyword_name(it->kind), from_clip ? "clipped_by" : "bounded_by");
+      diag_error(
+          it->loc, "%s refers to %s, which this object does not have yet",
+          lex_keyword_name(it->kind), from_clip ? "clipped_by" : "bounded_by");
   } else {
     for (ast *k = it->kids; k; k = k->next) n++;
     list = ARENA_ARRAY(L->mem, object *, n ? n : 1);
@@ -636,7 +670,8 @@ static object *eval_object(lang *L, ast *node) {
       eval_object_mod(L, o, it);
   }
   o->tex = keep_texture(L, o->tex);
-  if (o->interior) o->interior = (interior *)intern(L, o->interior, sizeof *o->interior);
+  if (o->interior)
+    o->interior = (interior *)intern(L, o->interior, sizeof *o->interior);
   return o;
 }
 
@@ -696,8 +731,9 @@ static void apply_camera_items(lang *L, camera *c, const camera_items *ci,
       diag_error(node->loc, "a perspective camera's angle must be between 0 "
                             "and 180 degrees");
     else
-      c->direction = v3_scale(v3_norm(c->direction),
-                              v3_len(c->right) / (2 * tan(ci->v_angle * DEG / 2)));
+      c->direction =
+          v3_scale(v3_norm(c->direction),
+                   v3_len(c->right) / (2 * tan(ci->v_angle * DEG / 2)));
   }
   if (ci->up) c->up = ci->v_up;
   if (ci->sky) *sky = ci->v_sky;
@@ -706,11 +742,11 @@ static void apply_camera_items(lang *L, camera *c, const camera_items *ci,
   /* orthographic without up and right, or with angle: the view of a
    * perspective camera at the look_at plane */
   if (c->kind == CAMERA_ORTHOGRAPHIC && (!(ci->up || ci->right) || ci->angle)) {
-    vec3 target = ci->look_at ? ci->v_look_at : v3_add(c->location, c->direction);
+    vec3 target =
+        ci->look_at ? ci->v_look_at : v3_add(c->location, c->direction);
     double dist = v3_len(v3_sub(target, c->location));
     double dlen = v3_len(c->direction);
-    if (ci->angle)
-      dlen = v3_len(c->right) / (2 * tan(ci->v_angle * DEG / 2));
+    if (ci->angle) dlen = v3_len(c->right) / (2 * tan(ci->v_angle * DEG / 2));
     if (dlen > 0) {
       c->right = v3_scale(c->right, dist / dlen);
       c->up = v3_scale(c->up, dist / dlen);
@@ -727,13 +763,18 @@ static const camera *eval_camera(lang *L, ast *node) {
   vec3 sky = v3(0, 1, 0);
   for (ast *it = node->kids; it; it = it->next) {
     switch (it->kind) {
-    case AST_IDENT: *c = *it->v[0].u.cam; sky = c->sky; break;
+    case AST_IDENT:
+      *c = *it->v[0].u.cam;
+      sky = c->sky;
+      break;
     case K_PERSPECTIVE: ci.kind_set = true, ci.kind = CAMERA_PERSPECTIVE; break;
-    case K_ORTHOGRAPHIC: ci.kind_set = true, ci.kind = CAMERA_ORTHOGRAPHIC; break;
-#define VEC_ITEM(tok, field, name)                                            \
-  case tok:                                                                   \
-    ci.field = true;                                                          \
-    ci.v_##field = expr_get_vec3(L, &it->v[0], it->vloc[0], name);            \
+    case K_ORTHOGRAPHIC:
+      ci.kind_set = true, ci.kind = CAMERA_ORTHOGRAPHIC;
+      break;
+#define VEC_ITEM(tok, field, name)                                             \
+  case tok:                                                                    \
+    ci.field = true;                                                           \
+    ci.v_##field = expr_get_vec3(L, &it->v[0], it->vloc[0], name);             \
     break;
       VEC_ITEM(K_LOCATION, location, "location")
       VEC_ITEM(K_LOOK_AT, look_at, "look_at")
@@ -795,7 +836,9 @@ static void eval_global_settings(lang *L, ast *node) {
       break;
     }
     case K_ADC_BAILOUT: s->adc_bailout = item_float(L, it); break;
-    case K_AMBIENT_LIGHT: s->ambient_light = colour_rgb(L, it, "ambient_light"); break;
+    case K_AMBIENT_LIGHT:
+      s->ambient_light = colour_rgb(L, it, "ambient_light");
+      break;
     default: break; /* accepted, no effect on a Whitted render */
     }
   }
@@ -813,8 +856,10 @@ static bool fill_array(lang *L, varray *a, int d, const ast *list, size_t *at) {
   uint32_t count = 0;
   for (const ast *it = list->kids; it; it = it->next) count++;
   if (count != a->dims[d]) {
-    diag_error(list->loc, "this list has %u item%s but the array's dimension %d "
-               "has %u", count, count == 1 ? "" : "s", d + 1, a->dims[d]);
+    diag_error(list->loc,
+               "this list has %u item%s but the array's dimension %d "
+               "has %u",
+               count, count == 1 ? "" : "s", d + 1, a->dims[d]);
     return false;
   }
   for (const ast *it = list->kids; it; it = it->next) {
@@ -844,11 +889,14 @@ value eval_array(lang *L, srcloc at, ast_list dims, ast *init) {
       return v;
     }
     double size = expr_get_float(L, &d->v[0], d->vloc[0], "an array size");
-    double limit = L->opt->max_array_elements ? (double)L->opt->max_array_elements
-                                              : ARRAY_MAX_ELEMENTS;
+    double limit = L->opt->max_array_elements
+                       ? (double)L->opt->max_array_elements
+                       : ARRAY_MAX_ELEMENTS;
     if (!(size >= 1) || size * (double)n > limit) {
-      diag_error(d->vloc[0], "an array size must be between 1 and %g elements "
-                 "in all, not %g", limit, size);
+      diag_error(d->vloc[0],
+                 "an array size must be between 1 and %g elements "
+                 "in all, not %g",
+                 limit, size);
       return v;
     }
     a->dims[a->ndims++] = (uint32_t)size;
@@ -896,7 +944,8 @@ value eval_extent(lang *L, value obj, bool max, srcloc at) {
   (void)L, (void)at;
   bbox b;
   double e = max ? UNBOUNDED_EXTENT : -UNBOUNDED_EXTENT;
-  if (!obj.u.obj->ops || !object_bounds(obj.u.obj, &b)) return value_vec3(v3(e, e, e));
+  if (!obj.u.obj->ops || !object_bounds(obj.u.obj, &b))
+    return value_vec3(v3(e, e, e));
   return value_vec3(max ? b.hi : b.lo);
 }
 
@@ -934,10 +983,12 @@ void eval_default(lang *L, ast *node) {
     break;
   }
   case K_PIGMENT:
-    L->default_pigment = keep_pigment(L, eval_pigment(L, node, L->default_pigment));
+    L->default_pigment =
+        keep_pigment(L, eval_pigment(L, node, L->default_pigment));
     break;
   case K_FINISH:
-    L->default_finish = (finish *)keep_finish(L, eval_finish(L, node, L->default_finish));
+    L->default_finish =
+        (finish *)keep_finish(L, eval_finish(L, node, L->default_finish));
     break;
   }
   L->default_texture = NULL;
@@ -955,7 +1006,8 @@ static void give_default_texture(lang *L, object *o) {
 /* ---- Statements ------------------------------------------------------ */
 
 void eval_statement(lang *L, ast *node) {
-  if (L->opt->dump_ast) ast_dump(L->opt->dump_out ? L->opt->dump_out : stdout, node, 0);
+  if (L->opt->dump_ast)
+    ast_dump(L->opt->dump_out ? L->opt->dump_out : stdout, node, 0);
   switch (node->kind) {
   case K_CAMERA: L->scene->cam = *eval_camera(L, node); break;
   case K_GLOBAL_SETTINGS: eval_global_settings(L, node); break;

@@ -186,10 +186,16 @@ value expr_member(lang *L, value a, int member, srcloc at) {
   }
   int index;
   switch (member) {
-  case K_X: case K_U: case K_RED: index = 0; break;
-  case K_Y: case K_V: case K_GREEN: index = 1; break;
-  case K_Z: case K_BLUE: index = 2; break;
-  case K_T: case K_FILTER: index = 3; break;
+  case K_X:
+  case K_U:
+  case K_RED: index = 0; break;
+  case K_Y:
+  case K_V:
+  case K_GREEN: index = 1; break;
+  case K_Z:
+  case K_BLUE: index = 2; break;
+  case K_T:
+  case K_FILTER: index = 3; break;
   case K_TRANSMIT: index = 4; break;
   case K_GRAY: {
     /* POV-Ray's grey value of a colour */
@@ -225,8 +231,12 @@ value expr_constant(lang *L, int keyword, srcloc at) {
   static const double T[4] = {0, 0, 0, 1}, U[2] = {1, 0}, V[2] = {0, 1};
   switch (keyword) {
   case K_PI: return value_float(PI);
-  case K_TRUE: case K_YES: case K_ON: return value_float(1);
-  case K_FALSE: case K_NO: case K_OFF: return value_float(0);
+  case K_TRUE:
+  case K_YES:
+  case K_ON: return value_float(1);
+  case K_FALSE:
+  case K_NO:
+  case K_OFF: return value_float(0);
   case K_X: return value_vector(3, X);
   case K_Y: return value_vector(3, Y);
   case K_Z: return value_vector(3, Z);
@@ -234,8 +244,13 @@ value expr_constant(lang *L, int keyword, srcloc at) {
   case K_U: return value_vector(2, U);
   case K_V: return value_vector(2, V);
   case K_VERSION: return value_float(L->version);
-  case K_CLOCK: case K_CLOCK_ON: case K_INITIAL_CLOCK: case K_FINAL_CLOCK:
-  case K_INITIAL_FRAME: case K_FINAL_FRAME: case K_FRAME_NUMBER:
+  case K_CLOCK:
+  case K_CLOCK_ON:
+  case K_INITIAL_CLOCK:
+  case K_FINAL_CLOCK:
+  case K_INITIAL_FRAME:
+  case K_FINAL_FRAME:
+  case K_FRAME_NUMBER:
     /* no animation: frame 0 of one, clock 0 */
     return value_float(0);
   case K_CLOCK_DELTA: return value_float(1);
@@ -268,12 +283,13 @@ value expr_rgb(lang *L, int keyword, value v, srcloc at) {
     return value_colour(0, 0, 0, 0, 0);
   }
   double c[5] = {0, 0, 0, 0, 0};
-  bool srgb = keyword == K_SRGB || keyword == K_SRGBF ||
-              keyword == K_SRGBT || keyword == K_SRGBFT;
+  bool srgb = keyword == K_SRGB || keyword == K_SRGBF || keyword == K_SRGBT ||
+              keyword == K_SRGBFT;
   bool plain = keyword == K_RGB || keyword == K_SRGB;
   if (v.kind == VAL_COLOUR || (plain && v.kind == VAL_VECTOR && v.dim > 3))
-    diag_warning(at, "suspicious expression after %s: more than 3 components "
-                     "(the rest are kept as filter and transmit)",
+    diag_warning(at,
+                 "suspicious expression after %s: more than 3 components "
+                 "(the rest are kept as filter and transmit)",
                  lex_keyword_name(keyword));
   if (srgb && !(L->scene->assumed_gamma > 0)) {
     diag_error(at, "%s colors cannot be used before assumed_gamma is set",
@@ -281,12 +297,15 @@ value expr_rgb(lang *L, int keyword, value v, srcloc at) {
     return value_colour(0, 0, 0, 0, 0);
   }
   switch (keyword) {
-  case K_RGB: case K_SRGB:
+  case K_RGB:
+  case K_SRGB:
     /* POV-Ray keeps a 4th and 5th component as filter and transmit */
     value_components(&v, v.kind == VAL_FLOAT ? 3 : 5, c);
     break;
-  case K_RGBF: case K_SRGBF: value_components(&v, 4, c); break;
-  case K_RGBT: case K_SRGBT:
+  case K_RGBF:
+  case K_SRGBF: value_components(&v, 4, c); break;
+  case K_RGBT:
+  case K_SRGBT:
     value_components(&v, 4, c);
     c[4] = c[3];
     c[3] = 0;
@@ -359,27 +378,28 @@ typedef struct builtin {
 } builtin;
 
 static const builtin builtins[] = {
-    {K_ABS, "f"},          {K_ACOS, "f"},        {K_ACOSH, "f"},
-    {K_ASC, "s"},          {K_ASIN, "f"},        {K_ASINH, "f"},
-    {K_ATAN, "f"},         {K_ATAN2, "ff"},      {K_ATANH, "f"},
-    {K_CEIL, "f"},         {K_COS, "f"},         {K_COSH, "f"},
-    {K_DEGREES, "f"},      {K_DIV, "ff"},        {K_EXP, "f"},
-    {K_FLOOR, "f"},        {K_INT, "f"},         {K_LN, "f"},
-    {K_LOG, "f"},          {K_MAX, "ff*"},       {K_MIN, "ff*"},
-    {K_MOD, "ff"},         {K_POW, "ff"},        {K_RADIANS, "f"},
-    {K_SELECT, "faa?a"},   {K_SIN, "f"},         {K_SINH, "f"},
-    {K_SQRT, "f"},         {K_STRCMP, "ss"},     {K_STRLEN, "s"},
-    {K_TAN, "f"},          {K_TANH, "f"},        {K_VAL, "s"},
-    {K_VDOT, "vv"},        {K_VLENGTH, "v"},     {K_VAXIS_ROTATE, "vvf"},
-    {K_VCROSS, "vv"},      {K_VNORMALIZE, "v"},  {K_VROTATE, "vv"},
+    {K_ABS, "f"},           {K_ACOS, "f"},         {K_ACOSH, "f"},
+    {K_ASC, "s"},           {K_ASIN, "f"},         {K_ASINH, "f"},
+    {K_ATAN, "f"},          {K_ATAN2, "ff"},       {K_ATANH, "f"},
+    {K_CEIL, "f"},          {K_COS, "f"},          {K_COSH, "f"},
+    {K_DEGREES, "f"},       {K_DIV, "ff"},         {K_EXP, "f"},
+    {K_FLOOR, "f"},         {K_INT, "f"},          {K_LN, "f"},
+    {K_LOG, "f"},           {K_MAX, "ff*"},        {K_MIN, "ff*"},
+    {K_MOD, "ff"},          {K_POW, "ff"},         {K_RADIANS, "f"},
+    {K_SELECT, "faa?a"},    {K_SIN, "f"},          {K_SINH, "f"},
+    {K_SQRT, "f"},          {K_STRCMP, "ss"},      {K_STRLEN, "s"},
+    {K_TAN, "f"},           {K_TANH, "f"},         {K_VAL, "s"},
+    {K_VDOT, "vv"},         {K_VLENGTH, "v"},      {K_VAXIS_ROTATE, "vvf"},
+    {K_VCROSS, "vv"},       {K_VNORMALIZE, "v"},   {K_VROTATE, "vv"},
     {K_BITWISE_AND, "ff*"}, {K_BITWISE_OR, "ff*"}, {K_BITWISE_XOR, "ff*"},
-    {K_FILE_EXISTS, "s"},  {K_SEED, "f"},        {K_RAND, "f"},
-    {K_CONCAT, "ss*"},     {K_STR, "fff"},       {K_CHR, "f"},
-    {K_SUBSTR, "sff"},     {K_STRUPR, "s"},      {K_STRLWR, "s"},
-    {K_VSTR, "fvsff"},     {K_DATETIME, "f?s"},
+    {K_FILE_EXISTS, "s"},   {K_SEED, "f"},         {K_RAND, "f"},
+    {K_CONCAT, "ss*"},      {K_STR, "fff"},        {K_CHR, "f"},
+    {K_SUBSTR, "sff"},      {K_STRUPR, "s"},       {K_STRLWR, "s"},
+    {K_VSTR, "fvsff"},      {K_DATETIME, "f?s"},
 };
 
-_Static_assert(sizeof builtins / sizeof *builtins < 255, "builtin index fits a byte");
+_Static_assert(sizeof builtins / sizeof *builtins < 255,
+               "builtin index fits a byte");
 
 static const builtin *find_builtin(int token) {
   /* index + 1 of each token's entry, filled on the first call */
@@ -390,7 +410,8 @@ static const builtin *find_builtin(int token) {
       by_token[builtins[i].token] = (uint8_t)(i + 1);
     filled = true;
   }
-  if (token < 0 || token >= (int)sizeof by_token || !by_token[token]) return NULL;
+  if (token < 0 || token >= (int)sizeof by_token || !by_token[token])
+    return NULL;
   return &builtins[by_token[token] - 1];
 }
 
@@ -404,8 +425,10 @@ static bool check_args(const builtin *b, srcloc at, ast **argv, int argc) {
   int min = 0, max = 0;
   bool rest = false;
   for (const char *p = sig; *p; p++) {
-    if (*p == '?') rest = true;
-    else if (*p == '*') max = 1 << 20;
+    if (*p == '?')
+      rest = true;
+    else if (*p == '*')
+      max = 1 << 20;
     else {
       if (!rest) min++;
       if (max < (1 << 20)) max++;
@@ -419,8 +442,8 @@ static bool check_args(const builtin *b, srcloc at, ast **argv, int argc) {
       diag_error(at, "%s() takes at least %d arguments, not %d",
                  fn_name(b->token), min, argc);
     else
-      diag_error(at, "%s() takes %d to %d arguments, not %d",
-                 fn_name(b->token), min, max, argc);
+      diag_error(at, "%s() takes %d to %d arguments, not %d", fn_name(b->token),
+                 min, max, argc);
     return false;
   }
   char prev = 'f';
@@ -435,7 +458,7 @@ static bool check_args(const builtin *b, srcloc at, ast **argv, int argc) {
               : want == 'f' ? v->kind == VAL_FLOAT
                             : value_is_numeric(v);
     if (!ok) {
-      const char *w = want == 's' ? "a string"
+      const char *w = want == 's'   ? "a string"
                       : want == 'f' ? "a float"
                                     : "a float or vector";
       diag_error(argv[i]->loc, "argument %d of %s() must be %s, not a %s",
@@ -495,7 +518,8 @@ static value call_string(lang *L, int fn, srcloc at, ast **argv, int argc) {
   }
   case K_SUBSTR: {
     const vstring *s = a->u.str;
-    long p = value_to_long(argv[1]->v[0].u.v[0]), n = value_to_long(argv[2]->v[0].u.v[0]);
+    long p = value_to_long(argv[1]->v[0].u.v[0]),
+         n = value_to_long(argv[2]->v[0].u.v[0]);
     if (p < 1 || n < 0 || p + n - 1 > (long)s->len) {
       diag_error(at, "substr(\"%s\", %ld, %ld) reaches outside the string",
                  s->s, p, n);
@@ -524,12 +548,15 @@ static value call_string(lang *L, int fn, srcloc at, ast **argv, int argc) {
     double c[5];
     value_components(v, n, c);
     const vstring *sep = argv[2]->v[0].u.str;
-    int len = value_to_int(argv[3]->v[0].u.v[0]), prec = value_to_int(argv[4]->v[0].u.v[0]);
+    int len = value_to_int(argv[3]->v[0].u.v[0]),
+        prec = value_to_int(argv[4]->v[0].u.v[0]);
     size_t used = 0;
     for (int i = 0; i < n && used < sizeof buf - 64; i++) {
-      if (i) used += (size_t)snprintf(buf + used, sizeof buf - used, "%s", sep->s);
+      if (i)
+        used += (size_t)snprintf(buf + used, sizeof buf - used, "%s", sep->s);
       if (used >= sizeof buf) break;
-      used += (size_t)format_float(buf + used, sizeof buf - used, c[i], len, prec);
+      used +=
+          (size_t)format_float(buf + used, sizeof buf - used, c[i], len, prec);
     }
     buf[sizeof buf - 1] = '\0';
     return string_result(L, buf);
@@ -539,7 +566,8 @@ static value call_string(lang *L, int fn, srcloc at, ast **argv, int argc) {
     time_t t = (time_t)(a->u.v[0] * 86400.0 + epoch2000);
     struct tm tm;
     gmtime_r(&t, &tm);
-    const char *format = argc > 1 ? argv[1]->v[0].u.str->s : "%Y-%m-%d %H:%M:%SZ";
+    const char *format =
+        argc > 1 ? argv[1]->v[0].u.str->s : "%Y-%m-%d %H:%M:%SZ";
     if (strftime(buf, sizeof buf, format, &tm) == 0) buf[0] = '\0';
     return string_result(L, buf);
   }
@@ -571,18 +599,22 @@ static value call_vector(lang *L, int fn, srcloc at, ast **argv) {
   return value_vec3(a);
 }
 
-
 static value call_number(lang *L, int fn, srcloc at, ast **argv, int argc) {
-  double a = argc > 0 && argv[0]->v[0].kind == VAL_FLOAT ? argv[0]->v[0].u.v[0] : 0;
-  double b = argc > 1 && argv[1]->v[0].kind == VAL_FLOAT ? argv[1]->v[0].u.v[0] : 0;
+  double a =
+      argc > 0 && argv[0]->v[0].kind == VAL_FLOAT ? argv[0]->v[0].u.v[0] : 0;
+  double b =
+      argc > 1 && argv[1]->v[0].kind == VAL_FLOAT ? argv[1]->v[0].u.v[0] : 0;
   const char *name = fn_name(fn);
   switch (fn) {
   case K_ABS: return value_float(fabs(a));
-  case K_ACOS: return value_float(need_domain(at, name, a >= -1 && a <= 1, acos(a)));
-  case K_ASIN: return value_float(need_domain(at, name, a >= -1 && a <= 1, asin(a)));
+  case K_ACOS:
+    return value_float(need_domain(at, name, a >= -1 && a <= 1, acos(a)));
+  case K_ASIN:
+    return value_float(need_domain(at, name, a >= -1 && a <= 1, asin(a)));
   case K_ACOSH: return value_float(need_domain(at, name, a >= 1, acosh(a)));
   case K_ASINH: return value_float(asinh(a));
-  case K_ATANH: return value_float(need_domain(at, name, a > -1 && a < 1, atanh(a)));
+  case K_ATANH:
+    return value_float(need_domain(at, name, a > -1 && a < 1, atanh(a)));
   case K_ATAN: return value_float(atan(a));
   case K_ATAN2: return value_float(atan2(a, b));
   case K_CEIL: return value_float(ceil(a));
@@ -623,7 +655,9 @@ static value call_number(lang *L, int fn, srcloc at, ast **argv, int argc) {
     long r = value_to_long(a);
     for (int i = 1; i < argc; i++) {
       long x = value_to_long(argv[i]->v[0].u.v[0]);
-      r = fn == K_BITWISE_AND ? (r & x) : fn == K_BITWISE_OR ? (r | x) : (r ^ x);
+      r = fn == K_BITWISE_AND  ? (r & x)
+          : fn == K_BITWISE_OR ? (r | x)
+                               : (r ^ x);
     }
     return value_float((double)r);
   }
@@ -641,11 +675,13 @@ static value call_number(lang *L, int fn, srcloc at, ast **argv, int argc) {
   }
   case K_VAL: return value_float(strtod(argv[0]->v[0].u.str->s, NULL));
   case K_VDOT:
-    return value_float(v3_dot(value_to_vec3(&argv[0]->v[0]),
-                              value_to_vec3(&argv[1]->v[0])));
+    return value_float(
+        v3_dot(value_to_vec3(&argv[0]->v[0]), value_to_vec3(&argv[1]->v[0])));
   case K_VLENGTH: return value_float(v3_len(value_to_vec3(&argv[0]->v[0])));
-  case K_VCROSS: case K_VROTATE: case K_VAXIS_ROTATE: case K_VNORMALIZE:
-    return call_vector(L, fn, at, argv);
+  case K_VCROSS:
+  case K_VROTATE:
+  case K_VAXIS_ROTATE:
+  case K_VNORMALIZE: return call_vector(L, fn, at, argv);
   case K_FILE_EXISTS: {
     FILE *f = fopen(argv[0]->v[0].u.str->s, "rb");
     if (f) fclose(f);
@@ -655,7 +691,8 @@ static value call_number(lang *L, int fn, srcloc at, ast **argv, int argc) {
   case K_RAND: {
     double r;
     if (!fn_rand(trunc(a), &r)) {
-      diag_error(at, "rand(%g): no random stream %g; make one with seed()", a, a);
+      diag_error(at, "rand(%g): no random stream %g; make one with seed()", a,
+                 a);
       return value_float(0);
     }
     return value_float(r);

@@ -29,15 +29,13 @@ value expr_to_colour(struct lang *L, value v, srcloc at);
 value expr_rgb(struct lang *L, int keyword, value v, srcloc at);
 /* Applies `red F`, `green F`... items to head.  force marks the result
  * as a colour even when there are no items. */
-value expr_colour_items(struct lang *L, value head, ast_list items,
-                        bool force);
+value expr_colour_items(struct lang *L, value head, ast_list items, bool force);
 
 /* Checked conversions for the evaluator: report "expected a float, found
  * a vector" at `at` and return a default when the kind is wrong. */
 double expr_get_float(struct lang *L, const value *v, srcloc at,
                       const char *what);
-vec3 expr_get_vec3(struct lang *L, const value *v, srcloc at,
-                   const char *what);
+vec3 expr_get_vec3(struct lang *L, const value *v, srcloc at, const char *what);
 rgbft expr_get_colour(struct lang *L, const value *v, srcloc at,
                       const char *what);
 const vstring *expr_get_string(struct lang *L, const value *v, srcloc at,

@@ -20,9 +20,12 @@ bool fileio_allowed(const char *path, const char *const *dirs, int n_dirs) {
     /* a new file: its folder must exist and be allowed */
     snprintf(folder, sizeof folder, "%s", path);
     char *slash = strrchr(folder, '/');
-    if (slash == folder) slash[1] = '\0';
-    else if (slash) *slash = '\0';
-    else snprintf(folder, sizeof folder, ".");
+    if (slash == folder)
+      slash[1] = '\0';
+    else if (slash)
+      *slash = '\0';
+    else
+      snprintf(folder, sizeof folder, ".");
     if (!realpath(folder, real)) return false;
   }
   for (int i = 0; i < n_dirs; i++) {
@@ -59,8 +62,10 @@ bool fileio_at_end(vfile *f) {
 static bool read_number(vfile *f, int c, double *out) {
   char buf[64];
   size_t n = 0;
-  while (c != EOF && (isdigit(c) || c == '.' || c == 'e' || c == 'E' ||
-                      c == '+' || c == '-') && n + 1 < sizeof buf) {
+  while (c != EOF &&
+         (isdigit(c) || c == '.' || c == 'e' || c == 'E' || c == '+' ||
+          c == '-') &&
+         n + 1 < sizeof buf) {
     buf[n++] = (char)c;
     c = next_char(f);
   }
@@ -142,7 +147,8 @@ void fileio_write(vfile *f, const value *v) {
   case VAL_VECTOR:
   case VAL_COLOUR:
     fputc('<', f->fp);
-    for (int i = 0; i < v->dim; i++) fprintf(f->fp, "%s%g", i ? "," : "", v->u.v[i]);
+    for (int i = 0; i < v->dim; i++)
+      fprintf(f->fp, "%s%g", i ? "," : "", v->u.v[i]);
     fputs("> ", f->fp);
     return;
   default: return;

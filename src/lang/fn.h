@@ -15,32 +15,66 @@
 
 /* POV-Ray's limits (reference 3.3.1.8.3). */
 #define FN_MAX_PARAMS 56
-#define FN_MAX_LOCALS 112 /* parameters plus sum/prod variables */
-#define FN_MAX_DEPTH 1024 /* nested calls */
-#define FN_STACK 256      /* evaluation stack entries */
+#define FN_MAX_LOCALS 112  /* parameters plus sum/prod variables */
+#define FN_MAX_DEPTH  1024 /* nested calls */
+#define FN_STACK      256  /* evaluation stack entries */
 
 typedef enum fn_op {
-  FN_CONST,  /* d */
-  FN_LOCAL,  /* a: parameter or sum/prod variable */
+  FN_CONST, /* d */
+  FN_LOCAL, /* a: parameter or sum/prod variable */
   FN_NEG,
-  FN_ADD, FN_SUB, FN_MUL, FN_DIV,
-  FN_LT, FN_LE, FN_EQ, FN_NE, FN_GE, FN_GT,
-  FN_AND, FN_OR,
-  FN_MATH1,  /* a: which one-argument function */
-  FN_MATH2,  /* a: which two-argument function */
-  FN_MIN, FN_MAX, /* a: number of arguments */
-  FN_SELECT3, FN_SELECT4,
-  FN_CALL,   /* fn: a user function; its arguments are on the stack */
-  FN_SUM, FN_PROD, /* a: the variable; the body follows, b instructions */
+  FN_ADD,
+  FN_SUB,
+  FN_MUL,
+  FN_DIV,
+  FN_LT,
+  FN_LE,
+  FN_EQ,
+  FN_NE,
+  FN_GE,
+  FN_GT,
+  FN_AND,
+  FN_OR,
+  FN_MATH1, /* a: which one-argument function */
+  FN_MATH2, /* a: which two-argument function */
+  FN_MIN,
+  FN_MAX, /* a: number of arguments */
+  FN_SELECT3,
+  FN_SELECT4,
+  FN_CALL, /* fn: a user function; its arguments are on the stack */
+  FN_SUM,
+  FN_PROD,     /* a: the variable; the body follows, b instructions */
   FN_INTERNAL, /* a: POV-Ray's internal function number, on the locals */
 } fn_op;
 
 /* One-argument and two-argument math functions. */
 typedef enum fn_math {
-  FM_ABS, FM_ACOS, FM_ACOSH, FM_ASIN, FM_ASINH, FM_ATAN, FM_ATANH, FM_CEIL,
-  FM_COS, FM_COSH, FM_DEGREES, FM_EXP, FM_FLOOR, FM_INT, FM_LN, FM_LOG,
-  FM_RADIANS, FM_SIN, FM_SINH, FM_SQRT, FM_TAN, FM_TANH,
-  FM_ATAN2, FM_MOD, FM_POW, FM_DIV,
+  FM_ABS,
+  FM_ACOS,
+  FM_ACOSH,
+  FM_ASIN,
+  FM_ASINH,
+  FM_ATAN,
+  FM_ATANH,
+  FM_CEIL,
+  FM_COS,
+  FM_COSH,
+  FM_DEGREES,
+  FM_EXP,
+  FM_FLOOR,
+  FM_INT,
+  FM_LN,
+  FM_LOG,
+  FM_RADIANS,
+  FM_SIN,
+  FM_SINH,
+  FM_SQRT,
+  FM_TAN,
+  FM_TANH,
+  FM_ATAN2,
+  FM_MOD,
+  FM_POW,
+  FM_DIV,
 } fn_math;
 
 struct fn_code;

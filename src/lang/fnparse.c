@@ -59,8 +59,10 @@ fn_node *fnp_list(lang *L, fn_node *list, fn_node *item) {
     list->op = FN_CONST; /* a holder only; never compiled */
   }
   if (!item) return list;
-  fn_node **kids = arena_alloc(&L->ast_mem, sizeof *kids * (size_t)(list->n_kids + 1));
-  if (list->n_kids) memcpy(kids, list->kids, sizeof *kids * (size_t)list->n_kids);
+  fn_node **kids =
+      arena_alloc(&L->ast_mem, sizeof *kids * (size_t)(list->n_kids + 1));
+  if (list->n_kids)
+    memcpy(kids, list->kids, sizeof *kids * (size_t)list->n_kids);
   kids[list->n_kids++] = item;
   list->kids = kids;
   return list;
@@ -76,20 +78,34 @@ typedef struct fn_builtin_entry {
 } fn_builtin_entry;
 
 static const fn_builtin_entry fn_builtins[] = {
-    {K_ABS, FN_MATH1, FM_ABS, 1, 1},      {K_ACOS, FN_MATH1, FM_ACOS, 1, 1},
-    {K_ACOSH, FN_MATH1, FM_ACOSH, 1, 1},  {K_ASIN, FN_MATH1, FM_ASIN, 1, 1},
-    {K_ASINH, FN_MATH1, FM_ASINH, 1, 1},  {K_ATAN, FN_MATH1, FM_ATAN, 1, 1},
-    {K_ATANH, FN_MATH1, FM_ATANH, 1, 1},  {K_CEIL, FN_MATH1, FM_CEIL, 1, 1},
-    {K_COS, FN_MATH1, FM_COS, 1, 1},      {K_COSH, FN_MATH1, FM_COSH, 1, 1},
-    {K_DEGREES, FN_MATH1, FM_DEGREES, 1, 1}, {K_EXP, FN_MATH1, FM_EXP, 1, 1},
-    {K_FLOOR, FN_MATH1, FM_FLOOR, 1, 1},  {K_INT, FN_MATH1, FM_INT, 1, 1},
-    {K_LN, FN_MATH1, FM_LN, 1, 1},        {K_LOG, FN_MATH1, FM_LOG, 1, 1},
-    {K_RADIANS, FN_MATH1, FM_RADIANS, 1, 1}, {K_SIN, FN_MATH1, FM_SIN, 1, 1},
-    {K_SINH, FN_MATH1, FM_SINH, 1, 1},    {K_SQRT, FN_MATH1, FM_SQRT, 1, 1},
-    {K_TAN, FN_MATH1, FM_TAN, 1, 1},      {K_TANH, FN_MATH1, FM_TANH, 1, 1},
-    {K_ATAN2, FN_MATH2, FM_ATAN2, 2, 2},  {K_MOD, FN_MATH2, FM_MOD, 2, 2},
-    {K_POW, FN_MATH2, FM_POW, 2, 2},      {K_DIV, FN_MATH2, FM_DIV, 2, 2},
-    {K_MIN, FN_MIN, 0, 2, 64},            {K_MAX, FN_MAX, 0, 2, 64},
+    {K_ABS, FN_MATH1, FM_ABS, 1, 1},
+    {K_ACOS, FN_MATH1, FM_ACOS, 1, 1},
+    {K_ACOSH, FN_MATH1, FM_ACOSH, 1, 1},
+    {K_ASIN, FN_MATH1, FM_ASIN, 1, 1},
+    {K_ASINH, FN_MATH1, FM_ASINH, 1, 1},
+    {K_ATAN, FN_MATH1, FM_ATAN, 1, 1},
+    {K_ATANH, FN_MATH1, FM_ATANH, 1, 1},
+    {K_CEIL, FN_MATH1, FM_CEIL, 1, 1},
+    {K_COS, FN_MATH1, FM_COS, 1, 1},
+    {K_COSH, FN_MATH1, FM_COSH, 1, 1},
+    {K_DEGREES, FN_MATH1, FM_DEGREES, 1, 1},
+    {K_EXP, FN_MATH1, FM_EXP, 1, 1},
+    {K_FLOOR, FN_MATH1, FM_FLOOR, 1, 1},
+    {K_INT, FN_MATH1, FM_INT, 1, 1},
+    {K_LN, FN_MATH1, FM_LN, 1, 1},
+    {K_LOG, FN_MATH1, FM_LOG, 1, 1},
+    {K_RADIANS, FN_MATH1, FM_RADIANS, 1, 1},
+    {K_SIN, FN_MATH1, FM_SIN, 1, 1},
+    {K_SINH, FN_MATH1, FM_SINH, 1, 1},
+    {K_SQRT, FN_MATH1, FM_SQRT, 1, 1},
+    {K_TAN, FN_MATH1, FM_TAN, 1, 1},
+    {K_TANH, FN_MATH1, FM_TANH, 1, 1},
+    {K_ATAN2, FN_MATH2, FM_ATAN2, 2, 2},
+    {K_MOD, FN_MATH2, FM_MOD, 2, 2},
+    {K_POW, FN_MATH2, FM_POW, 2, 2},
+    {K_DIV, FN_MATH2, FM_DIV, 2, 2},
+    {K_MIN, FN_MIN, 0, 2, 64},
+    {K_MAX, FN_MAX, 0, 2, 64},
     {K_SELECT, FN_SELECT3, 0, 3, 4},
 };
 
@@ -122,7 +138,8 @@ fn_node *fnp_user_call(lang *L, value f, fn_node *args, srcloc at) {
                code->n_params == 1 ? "" : "s", args->n_kids);
     return fn_node_const(&L->ast_mem, 0, at);
   }
-  fn_node *n = fn_node_op(&L->ast_mem, FN_CALL, 0, at, args->n_kids, args->kids);
+  fn_node *n =
+      fn_node_op(&L->ast_mem, FN_CALL, 0, at, args->n_kids, args->kids);
   n->fn = code;
   return n;
 }
@@ -139,8 +156,10 @@ value fnp_define(lang *L, fn_node *body, srcloc at) {
   int n_params = c ? c->n_params : 3, n_locals = c ? c->n_locals : 3;
   const fn_code *code = fn_compile(L->mem, body, n_params, n_locals, at);
   if (!code) {
-    diag_error(at, "this function is nested too deeply to evaluate (more than "
-               "%d pending values)", FN_STACK);
+    diag_error(at,
+               "this function is nested too deeply to evaluate (more than "
+               "%d pending values)",
+               FN_STACK);
     return v;
   }
   v.kind = VAL_FUNCTION;

@@ -10,7 +10,8 @@
 
 struct lang;
 
-fn_node *fnp_binary(struct lang *L, fn_op op, fn_node *a, fn_node *b, srcloc at);
+fn_node *fnp_binary(struct lang *L, fn_op op, fn_node *a, fn_node *b,
+                    srcloc at);
 fn_node *fnp_unary(struct lang *L, fn_op op, fn_node *a, srcloc at);
 /* A float identifier used in a body: its value now, as a constant. */
 fn_node *fnp_constant(struct lang *L, value v, srcloc at);

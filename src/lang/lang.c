@@ -22,8 +22,10 @@
 
 bool lang_parse_nested(lang *L, int start, value *result, int *term) {
   if (L->nesting >= LANG_MAX_NESTED_PARSES) {
-    diag_error(source_here(L), "directives and macro calls nested more than "
-                               "%d deep", LANG_MAX_NESTED_PARSES);
+    diag_error(source_here(L),
+               "directives and macro calls nested more than "
+               "%d deep",
+               LANG_MAX_NESTED_PARSES);
     L->aborted = true;
     return false;
   }
@@ -52,8 +54,8 @@ static void declare_options(lang *L) {
   const lang_options *o = L->opt;
   for (int i = 0; i < o->n_declares; i++) {
     const char *name = o->declare_names[i];
-    sym_declare(sym_intern(name, strlen(name)), value_float(o->declare_values[i]),
-                SRCLOC_NONE);
+    sym_declare(sym_intern(name, strlen(name)),
+                value_float(o->declare_values[i]), SRCLOC_NONE);
   }
 }
 

@@ -47,14 +47,14 @@ typedef struct lang_options {
 /* Limits that end with an error instead of exhausting the stack. */
 #define LANG_MAX_NESTED_PARSES 2000
 #define LANG_MAX_INCLUDE_DEPTH 200
-#define LANG_MAX_MACRO_DEPTH 10000
+#define LANG_MAX_MACRO_DEPTH   10000
 
 /* A parse in progress: the whole scene (index 0) or a nested one. */
 typedef struct nested_parse {
-  int start;      /* its START_ token */
-  int frame;      /* the source frame it started in */
-  bool suspect;   /* a declaration ran in that frame while this #declare
-                     value was still being read: its ';' is missing */
+  int start;    /* its START_ token */
+  int frame;    /* the source frame it started in */
+  bool suspect; /* a declaration ran in that frame while this #declare
+                   value was still being read: its ';' is missing */
   srcloc suspect_at;
   /* after 'array': 1 while its [sizes] are being read, with the bracket
    * depth, so that ARRAY_END can be sent after the last ']' */
@@ -73,8 +73,8 @@ typedef struct fn_ctx {
 
 typedef struct lang {
   scene *scene;
-  arena *mem;     /* the scene arena: values that outlive a statement */
-  arena ast_mem;  /* the statement arena */
+  arena *mem;    /* the scene arena: values that outlive a statement */
+  arena ast_mem; /* the statement arena */
   arena_mark ast_base;
   source src;
   const lang_options *opt;

@@ -46,7 +46,8 @@ static void print_frame(FILE *out, const frame *f) {
   char where[512];
   diag_format_loc(f->from, where, sizeof where);
   if (f->kind == FRAME_MACRO)
-    fprintf(out, " in macro %s called at %s\n", sym_name(f->macro->name), where);
+    fprintf(out, " in macro %s called at %s\n", sym_name(f->macro->name),
+            where);
   else
     fprintf(out, " in %s included at %s\n", f->file->name, where);
 }
@@ -89,8 +90,12 @@ static void push_frame(lang *L, frame fr) {
 }
 
 void source_push_file(lang *L, srcfile *f, srcloc from, bool scoped) {
-  frame fr = {.kind = FRAME_FILE, .file = f, .pos = 0, .end = f->n_tok - 1,
-              .from = from, .scoped = scoped};
+  frame fr = {.kind = FRAME_FILE,
+              .file = f,
+              .pos = 0,
+              .end = f->n_tok - 1,
+              .from = from,
+              .scoped = scoped};
   push_frame(L, fr);
 }
 
@@ -213,16 +218,20 @@ typedef enum skip_mode { SKIP_TO_END, SKIP_TO_ELSE, SKIP_TO_CLAUSE } skip_mode;
  * divides the block opened at `opened`, counting nested block directives
  * but never braces.  Returns the directive that stopped it (consumed), or
  * 0 when the frame ended first (reported). */
-static int skip_block(lang *L, srcloc opened, const char *what, skip_mode mode) {
+static int skip_block(lang *L, srcloc opened, const char *what,
+                      skip_mode mode) {
   frame *f = top(L);
   int depth = 0;
   while (f->pos < f->end) {
     int k = tok_kind(f->file->kind[f->pos++]);
     switch (k) {
-    case D_IF: case D_IFDEF: case D_IFNDEF: case D_WHILE: case D_FOR:
-    case D_SWITCH: case D_MACRO:
-      depth++;
-      break;
+    case D_IF:
+    case D_IFDEF:
+    case D_IFNDEF:
+    case D_WHILE:
+    case D_FOR:
+    case D_SWITCH:
+    case D_MACRO: depth++; break;
     case D_END:
       if (depth == 0) return D_END;
       depth--;
@@ -309,8 +318,10 @@ static long loop_limit(lang *L) {
 
 static bool count_iteration(lang *L, cond *c) {
   if (++c->iterations <= loop_limit(L)) return true;
-  diag_error(c->loc, "%s ran more than %ld times (raise the limit with "
-                     "--max-loop)", cond_name(c->kind), loop_limit(L));
+  diag_error(c->loc,
+             "%s ran more than %ld times (raise the limit with "
+             "--max-loop)",
+             cond_name(c->kind), loop_limit(L));
   L->aborted = true;
   return false;
 }
@@ -512,7 +523,8 @@ static void do_break(lang *L, srcloc at) {
     int levels = (int)(s->n_conds - (i - 1));
     s->n_conds = i - 1;
     for (int k = 0; k < levels; k++)
-      if (skip_block(L, target.loc, cond_name(target.kind), SKIP_TO_END) == 0) return;
+      if (skip_block(L, target.loc, cond_name(target.kind), SKIP_TO_END) == 0)
+        return;
     return;
   }
   if (f->kind == FRAME_MACRO) {
@@ -534,8 +546,10 @@ static bool array_index(lang *L, const varray *a, sym_id name, srcloc at,
   int len = snprintf(desc, desc_size, "%s", sym_name(name));
   for (int d = 0; d < a->ndims; d++) {
     if (raw_peek(L, 0) != '[') {
-      diag_error(source_here(L), "%s has %d dimensions: give an index for "
-                 "each", sym_name(name), a->ndims);
+      diag_error(source_here(L),
+                 "%s has %d dimensions: give an index for "
+                 "each",
+                 sym_name(name), a->ndims);
       L->aborted = true;
       return false;
     }
@@ -545,9 +559,10 @@ static bool array_index(lang *L, const varray *a, sym_id name, srcloc at,
     if (!lang_parse_nested(L, START_INDEX, &v, NULL)) return false;
     double i = expr_get_float(L, &v, iat, "an array index");
     if (!(i >= 0 && i < a->dims[d])) {
-      diag_error(iat, "index %g is out of range for %s: dimension %d has "
-                 "%u elements (0 to %u)", i, sym_name(name), d + 1, a->dims[d],
-                 a->dims[d] - 1);
+      diag_error(iat,
+                 "index %g is out of range for %s: dimension %d has "
+                 "%u elements (0 to %u)",
+                 i, sym_name(name), d + 1, a->dims[d], a->dims[d] - 1);
       L->aborted = true;
       return false;
     }
@@ -708,10 +723,13 @@ static void do_fopen(lang *L, srcloc at) {
   int n = 0;
   dirs[n++] = L->src.scene_dir ? L->src.scene_dir : ".";
   dirs[n++] = ".";
-  for (int i = 0; i < L->opt->n_io_paths && n < 66; i++) dirs[n++] = L->opt->io_paths[i];
+  for (int i = 0; i < L->opt->n_io_paths && n < 66; i++)
+    dirs[n++] = L->opt->io_paths[i];
   if (!fileio_allowed(path, dirs, n)) {
-    diag_error(at, "#fopen \"%s\": scenes may use files only in their own "
-               "folder and the current one (allow more with --io-path)", path);
+    diag_error(at,
+               "#fopen \"%s\": scenes may use files only in their own "
+               "folder and the current one (allow more with --io-path)",
+               path);
     L->aborted = true;
     return;
   }
@@ -724,7 +742,9 @@ static void do_fopen(lang *L, srcloc at) {
   vfile *f = ARENA_NEW(L->mem, vfile);
   f->fp = fp;
   f->path = arena_strndup(L->mem, path, strlen(path));
-  f->mode = mode == K_READ ? VFILE_READ : mode == K_WRITE ? VFILE_WRITE : VFILE_APPEND;
+  f->mode = mode == K_READ    ? VFILE_READ
+            : mode == K_WRITE ? VFILE_WRITE
+                              : VFILE_APPEND;
   f->line = 1;
   L->files = xrealloc(L->files, (size_t)(L->n_files + 1) * sizeof *L->files);
   L->files[L->n_files++] = f;
@@ -806,7 +826,8 @@ static void do_read(lang *L, srcloc at) {
 /* Binary word types of #write (reference 3.3.2.3.4). */
 static bool binary_kind(int k) {
   return k == K_UINT8 || k == K_SINT8 || k == K_UINT16BE || k == K_UINT16LE ||
-         k == K_SINT16BE || k == K_SINT16LE || k == K_SINT32BE || k == K_SINT32LE;
+         k == K_SINT16BE || k == K_SINT16LE || k == K_SINT32BE ||
+         k == K_SINT32LE;
 }
 
 static void write_binary(FILE *fp, int kind, double v) {
@@ -816,8 +837,10 @@ static void write_binary(FILE *fp, int kind, double v) {
   switch (kind) {
   case K_UINT8: lo = 0, hi = 255, bytes = 1; break;
   case K_SINT8: lo = -128, hi = 127, bytes = 1; break;
-  case K_UINT16BE: case K_UINT16LE: lo = 0, hi = 65535, bytes = 2; break;
-  case K_SINT16BE: case K_SINT16LE: lo = -32768, hi = 32767, bytes = 2; break;
+  case K_UINT16BE:
+  case K_UINT16LE: lo = 0, hi = 65535, bytes = 2; break;
+  case K_SINT16BE:
+  case K_SINT16LE: lo = -32768, hi = 32767, bytes = 2; break;
   default: lo = -2147483648.0, hi = 2147483647.0, bytes = 4; break;
   }
   double r = floor(v + 0.5);
@@ -838,7 +861,8 @@ static void do_write(lang *L, srcloc at) {
   vfile *f = file_of(L, "#write", &hat);
   if (!f) return;
   if (f->mode == VFILE_READ) {
-    diag_error(hat, "#write: %s was opened for reading", sym_name(ident_at(hat)));
+    diag_error(hat, "#write: %s was opened for reading",
+               sym_name(ident_at(hat)));
     L->aborted = true;
     return;
   }
@@ -878,11 +902,15 @@ static char *find_include(lang *L, const char *name) {
   dirs[n++] = L->src.scene_dir ? L->src.scene_dir : ".";
   for (int i = 0; i < L->opt->n_include_paths && n < 63; i++)
     dirs[n++] = L->opt->include_paths[i];
-  if (L->opt->install_include_dir && n < 64) dirs[n++] = L->opt->install_include_dir;
+  if (L->opt->install_include_dir && n < 64)
+    dirs[n++] = L->opt->install_include_dir;
   const char *base = strrchr(name, '/');
   bool has_ext = strchr(base ? base : name, '.') != NULL;
   size_t cap = strlen(name) + 8;
-  for (int i = 0; i < n; i++) cap = strlen(dirs[i]) + strlen(name) + 8 > cap ? strlen(dirs[i]) + strlen(name) + 8 : cap;
+  for (int i = 0; i < n; i++)
+    cap = strlen(dirs[i]) + strlen(name) + 8 > cap
+              ? strlen(dirs[i]) + strlen(name) + 8
+              : cap;
   char *path = xmalloc(cap);
   for (int ext = 0; ext < (has_ext ? 1 : 2); ext++) {
     for (int i = 0; i < n; i++) {
@@ -904,21 +932,26 @@ static void do_include(lang *L, srcloc at) {
   }
   const char *name = v.u.str->s;
   if (L->src.include_depth >= LANG_MAX_INCLUDE_DEPTH) {
-    diag_error(at, "includes nested more than %d deep (does \"%s\" include "
-                   "itself?)", LANG_MAX_INCLUDE_DEPTH, name);
+    diag_error(at,
+               "includes nested more than %d deep (does \"%s\" include "
+               "itself?)",
+               LANG_MAX_INCLUDE_DEPTH, name);
     L->aborted = true;
     return;
   }
   char *path = find_include(L, name);
   if (!path) {
-    diag_error(at, "cannot find include file \"%s\" (looked in the scene's "
-                   "folder, the +L folders and scry's include folder)", name);
+    diag_error(at,
+               "cannot find include file \"%s\" (looked in the scene's "
+               "folder, the +L folders and scry's include folder)",
+               name);
     L->aborted = true;
     return;
   }
   srcfile *f = srcfile_load(path, path);
   if (!f) {
-    diag_error(at, "cannot read include file \"%s\": %s", path, strerror(errno));
+    diag_error(at, "cannot read include file \"%s\": %s", path,
+               strerror(errno));
     free(path);
     L->aborted = true;
     return;
@@ -1041,14 +1074,21 @@ static void call_macro(lang *L, const macro_def *m, srcloc at) {
     return;
   }
   if (L->src.macro_depth >= LANG_MAX_MACRO_DEPTH) {
-    diag_error(at, "macros nested more than %d deep (runaway recursion in "
-                   "%s?)", LANG_MAX_MACRO_DEPTH, sym_name(m->name));
+    diag_error(at,
+               "macros nested more than %d deep (runaway recursion in "
+               "%s?)",
+               LANG_MAX_MACRO_DEPTH, sym_name(m->name));
     free(args);
     L->aborted = true;
     return;
   }
-  frame fr = {.kind = FRAME_MACRO, .file = m->file, .pos = m->body,
-              .end = m->end, .from = at, .scoped = true, .macro = m};
+  frame fr = {.kind = FRAME_MACRO,
+              .file = m->file,
+              .pos = m->body,
+              .end = m->end,
+              .from = at,
+              .scoped = true,
+              .macro = m};
   push_frame(L, fr);
   L->src.macro_depth++;
   for (int i = 0; i < n; i++) {
@@ -1318,9 +1358,7 @@ int source_next(lang *L, void *lvalp, srcloc *loc) {
     track_array_sizes(L, kind);
     track_function_braces(L, kind);
     switch (kind) {
-    case K_FUNCTION:
-      begin_function(L, *loc);
-      return kind;
+    case K_FUNCTION: begin_function(L, *loc); return kind;
     case K_SUM:
     case K_PROD:
       if (L->n_fns) bind_loop_variable(L);
@@ -1328,8 +1366,8 @@ int source_next(lang *L, void *lvalp, srcloc *loc) {
     case '{':
       if (L->n_open_braces == L->cap_open_braces) {
         L->cap_open_braces = L->cap_open_braces ? L->cap_open_braces * 2 : 64;
-        L->open_braces = xrealloc(L->open_braces,
-                                  (size_t)L->cap_open_braces * sizeof *L->open_braces);
+        L->open_braces = xrealloc(L->open_braces, (size_t)L->cap_open_braces *
+                                                      sizeof *L->open_braces);
       }
       L->open_braces[L->n_open_braces++] = *loc;
       return kind;

@@ -32,7 +32,7 @@ typedef enum frame_kind { FRAME_FILE, FRAME_MACRO } frame_kind;
 typedef struct frame {
   frame_kind kind;
   srcfile *file;
-  uint32_t pos, end; /* next token, end of range (exclusive) */
+  uint32_t pos, end;  /* next token, end of range (exclusive) */
   uint32_t cond_base; /* first entry of the cond stack owned by the frame */
   srcloc from;        /* the #include or the macro call */
   bool scoped;        /* pushed a scope, popped with the frame */
@@ -44,12 +44,12 @@ typedef enum cond_kind { COND_IF, COND_WHILE, COND_FOR, COND_SWITCH } cond_kind;
 /* An open #if, #while or #for. */
 typedef struct cond {
   cond_kind kind;
-  srcloc loc;          /* the directive, for "no #end" messages */
-  uint32_t redo;       /* loops: token index of the condition */
+  srcloc loc;    /* the directive, for "no #end" messages */
+  uint32_t redo; /* loops: token index of the condition */
   long iterations;
-  sym_id var;          /* #for: the loop variable */
+  sym_id var; /* #for: the loop variable */
   double end, step;
-  double value;        /* #switch: the value the clauses test */
+  double value; /* #switch: the value the clauses test */
 } cond;
 
 typedef struct macro_def {

@@ -144,8 +144,7 @@ static uint32_t line_index(srcfile *f, uint32_t off) {
   return lo;
 }
 
-void srcfile_linecol(srcfile *f, uint32_t off, uint32_t *line,
-                     uint32_t *col) {
+void srcfile_linecol(srcfile *f, uint32_t off, uint32_t *line, uint32_t *col) {
   uint32_t i = line_index(f, off);
   *line = i + 1;
   *col = off - f->line_start[i] + 1;

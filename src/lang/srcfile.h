@@ -15,10 +15,10 @@
 
 typedef struct srcfile {
   uint32_t id;
-  char *path;    /* as opened */
-  char *name;    /* as shown in messages */
-  char *dir;     /* folder of path, for relative includes */
-  char *text;    /* NUL-terminated */
+  char *path; /* as opened */
+  char *name; /* as shown in messages */
+  char *dir;  /* folder of path, for relative includes */
+  char *text; /* NUL-terminated */
   uint32_t len;
   uint32_t *line_start; /* offsets of line starts, computed on demand */
   uint32_t n_lines;
@@ -41,8 +41,12 @@ enum {
   TOK_AUX_BITS = 32 - TOK_KIND_BITS,
   TOK_INT = 1u << (TOK_AUX_BITS - 1),
 };
-static inline int tok_kind(uint32_t w) { return (int)(w & ((1u << TOK_KIND_BITS) - 1)); }
-static inline uint32_t tok_aux(uint32_t w) { return w >> TOK_KIND_BITS; }
+static inline int tok_kind(uint32_t w) {
+  return (int)(w & ((1u << TOK_KIND_BITS) - 1));
+}
+static inline uint32_t tok_aux(uint32_t w) {
+  return w >> TOK_KIND_BITS;
+}
 
 /* Reads and lexes path.  Returns NULL when the file cannot be read (the
  * caller reports that, since it knows who asked).  Lexical errors are
@@ -52,8 +56,7 @@ srcfile *srcfile_load(const char *path, const char *name);
 /* A file made from a string (command-line declarations, tests). */
 srcfile *srcfile_from_string(const char *name, const char *text);
 srcfile *srcfile_get(uint32_t id);
-void srcfile_linecol(srcfile *f, uint32_t off, uint32_t *line,
-                     uint32_t *col);
+void srcfile_linecol(srcfile *f, uint32_t off, uint32_t *line, uint32_t *col);
 /* The text of the line holding off, without its newline. */
 const char *srcfile_line(srcfile *f, uint32_t off, size_t *len);
 void srcfile_free_all(void);

@@ -14,23 +14,23 @@
 
 /* Value kinds with the names used in messages.  The order is fixed: the
  * token source maps each kind to the identifier token the parser sees. */
-#define VALUE_KINDS(X)                                                        \
-  X(NONE, "nothing")                                                          \
-  X(FLOAT, "float")                                                           \
-  X(VECTOR, "vector")                                                         \
-  X(COLOUR, "color")                                                          \
-  X(STRING, "string")                                                         \
-  X(OBJECT, "object")                                                         \
-  X(TEXTURE, "texture")                                                       \
-  X(PIGMENT, "pigment")                                                       \
-  X(FINISH, "finish")                                                         \
-  X(INTERIOR, "interior")                                                     \
-  X(TRANSFORM, "transform")                                                   \
-  X(CAMERA, "camera")                                                         \
-  X(ARRAY, "array")                                                           \
-  X(FUNCTION, "function")                                                     \
-  X(FNPARAM, "function parameter")                                            \
-  X(FILE, "file")                                                             \
+#define VALUE_KINDS(X)                                                         \
+  X(NONE, "nothing")                                                           \
+  X(FLOAT, "float")                                                            \
+  X(VECTOR, "vector")                                                          \
+  X(COLOUR, "color")                                                           \
+  X(STRING, "string")                                                          \
+  X(OBJECT, "object")                                                          \
+  X(TEXTURE, "texture")                                                        \
+  X(PIGMENT, "pigment")                                                        \
+  X(FINISH, "finish")                                                          \
+  X(INTERIOR, "interior")                                                      \
+  X(TRANSFORM, "transform")                                                    \
+  X(CAMERA, "camera")                                                          \
+  X(ARRAY, "array")                                                            \
+  X(FUNCTION, "function")                                                      \
+  X(FNPARAM, "function parameter")                                             \
+  X(FILE, "file")                                                              \
   X(MACRO, "macro")
 
 typedef enum value_kind {
@@ -94,7 +94,8 @@ static inline value value_vec3(vec3 a) {
 }
 value value_colour(double r, double g, double b, double f, double t);
 /* A user's number as an integer, truncated toward zero and saturated to the
-   range of long (NaN becomes 0): the conversion a cast would leave undefined. */
+   range of long (NaN becomes 0): the conversion a cast would leave undefined.
+ */
 static inline long value_to_long(double d) {
   if (!(d == d)) return 0;
   if (d >= 9.2e18) return 9200000000000000000L;
@@ -106,8 +107,7 @@ static inline int value_to_int(double d) {
   return l > 2147483647L ? 2147483647 : l < -2147483647L ? -2147483647 : (int)l;
 }
 static inline bool value_is_numeric(const value *v) {
-  return v->kind == VAL_FLOAT || v->kind == VAL_VECTOR ||
-         v->kind == VAL_COLOUR;
+  return v->kind == VAL_FLOAT || v->kind == VAL_VECTOR || v->kind == VAL_COLOUR;
 }
 
 /* Promotion as POV-Ray does it: a float fills every component; a shorter

@@ -45,9 +45,8 @@ static inline double bbox_area(const bbox *b) {
   return 2 * (d.x * d.y + d.y * d.z + d.z * d.x);
 }
 static inline bool bbox_is_huge(const bbox *b) {
-  return b->lo.x < -BBOX_HUGE || b->lo.y < -BBOX_HUGE ||
-         b->lo.z < -BBOX_HUGE || b->hi.x > BBOX_HUGE ||
-         b->hi.y > BBOX_HUGE || b->hi.z > BBOX_HUGE;
+  return b->lo.x < -BBOX_HUGE || b->lo.y < -BBOX_HUGE || b->lo.z < -BBOX_HUGE ||
+         b->hi.x > BBOX_HUGE || b->hi.y > BBOX_HUGE || b->hi.z > BBOX_HUGE;
 }
 
 /* The box around the transformed corners of b. */

@@ -28,12 +28,14 @@ static const char *const ray_names[RAY_KIND_COUNT] = {
 void stats_print(FILE *out, const render_stats *s) {
   fprintf(out, "Rays by kind:\n");
   for (int i = 0; i < RAY_KIND_COUNT; i++)
-    fprintf(out, "  %-12s %14llu\n", ray_names[i], (unsigned long long)s->rays[i]);
+    fprintf(out, "  %-12s %14llu\n", ray_names[i],
+            (unsigned long long)s->rays[i]);
   fprintf(out, "Intersection tests      tests          hits\n");
   for (int i = 0; i < SHAPE_KIND_COUNT; i++) {
     if (!s->tests[i]) continue;
     fprintf(out, "  %-12s %14llu %13llu\n", shape_kind_names[i],
             (unsigned long long)s->tests[i], (unsigned long long)s->hits[i]);
   }
-  fprintf(out, "  %-12s %14llu\n", "Bounding box", (unsigned long long)s->bbox_tests);
+  fprintf(out, "  %-12s %14llu\n", "Bounding box",
+          (unsigned long long)s->bbox_tests);
 }

@@ -9,11 +9,11 @@
 
 #include "shapes/shape.h"
 
-#define RAY_KINDS(X)                                                          \
-  X(CAMERA, "camera")                                                         \
-  X(SHADOW, "shadow")                                                         \
-  X(REFLECTED, "reflected")                                                   \
-  X(REFRACTED, "refracted")                                                   \
+#define RAY_KINDS(X)                                                           \
+  X(CAMERA, "camera")                                                          \
+  X(SHADOW, "shadow")                                                          \
+  X(REFLECTED, "reflected")                                                    \
+  X(REFRACTED, "refracted")                                                    \
   X(TRANSMITTED, "transmitted")
 
 typedef enum ray_kind {

@@ -11,18 +11,18 @@
  *                  that a surface does not shadow itself;
  * MAX_DISTANCE     hits farther than this are dropped;
  * NO_LIGHT         a light this close to grazing (N.L) lights nothing. */
-#define MIN_ISECT_DEPTH 1e-4
+#define MIN_ISECT_DEPTH  1e-4
 #define SHADOW_TOLERANCE 1e-3
-#define MAX_DISTANCE 1e7
-#define NO_LIGHT 1e-10
+#define MAX_DISTANCE     1e7
+#define NO_LIGHT         1e-10
 /* A transparent object in a shadow ray's way is passed by moving on from
  * its hit by this much, so that the same hit is not found again. */
 #define SHADOW_STEP 1e-6
 /* Relative indices of refraction this close to 1 bend nothing. */
 #define IOR_SAME 1e-10
 
-static const texture default_texture = {&pigment_default, &finish_default,
-                                        NULL, NULL};
+static const texture default_texture = {&pigment_default, &finish_default, NULL,
+                                        NULL};
 
 static const void *interior_key(const object *o);
 static bool stack_push(inside_stack *st, const void *key, const interior *in);
@@ -174,12 +174,14 @@ static rgb direct_light(const tracer *t, const surface *sf, const finish *f,
     if (!l->shadowless) {
       lc = rgb_mul(lc, shadow_filter(t, sf->p, ldir, dist, st));
       /* negative light is light too: skip only what is black */
-      if (fabs(lc.r) < NO_LIGHT && fabs(lc.g) < NO_LIGHT && fabs(lc.b) < NO_LIGHT)
+      if (fabs(lc.r) < NO_LIGHT && fabs(lc.g) < NO_LIGHT &&
+          fabs(lc.b) < NO_LIGHT)
         continue;
     }
     if (f->diffuse != 0) {
       double k = f->brilliance == 1 ? n_dot_l : pow(n_dot_l, f->brilliance);
-      sum = rgb_add(sum, rgb_scale(rgb_mul(lc, colour), f->diffuse * k * opacity));
+      sum = rgb_add(sum,
+                    rgb_scale(rgb_mul(lc, colour), f->diffuse * k * opacity));
     }
     if (l->shadowless) continue; /* shadowless lights make no highlights */
     if (f->phong > 0) {
@@ -196,7 +198,8 @@ static rgb direct_light(const tracer *t, const surface *sf, const finish *f,
       double c = len > 0 ? v3_dot(half, sf->n) / len : 0;
       if (c > 0) {
         rgb hc = metallic_tint(lc, colour, f->metallic, n_dot_l);
-        sum = rgb_add(sum, rgb_scale(hc, f->specular * pow(c, 1 / f->roughness)));
+        sum =
+            rgb_add(sum, rgb_scale(hc, f->specular * pow(c, 1 / f->roughness)));
       }
     }
   }
@@ -227,7 +230,8 @@ static rgb reflectivity(const finish *f, double cos_i, double n_rel) {
     return f->refl_max;
   else
     frac = pow(fmax(0, 1 - cos_i), f->refl_falloff);
-  return rgb_add(rgb_scale(f->refl_max, frac), rgb_scale(f->refl_min, 1 - frac));
+  return rgb_add(rgb_scale(f->refl_max, frac),
+                 rgb_scale(f->refl_min, 1 - frac));
 }
 
 static rgb trace(const tracer *t, const ray *r, int level, double weight,
@@ -288,7 +292,8 @@ static rgb transmit(const tracer *t, const surface *sf, const crossing *cr,
     out.d = v3_madd(sf->in, sf->n, 2 * c);
     return trace(t, &out, level + 1, weight, st, RAY_REFLECTED);
   }
-  out.d = v3_norm(v3_add(v3_scale(sf->in, eta), v3_scale(sf->n, eta * c - sqrt(k))));
+  out.d = v3_norm(
+      v3_add(v3_scale(sf->in, eta), v3_scale(sf->n, eta * c - sqrt(k))));
   return trace(t, &out, level + 1, weight, &cr->beyond, RAY_REFRACTED);
 }
 
@@ -328,15 +333,16 @@ static rgb shade(const tracer *t, const ray *r, const hit *h, int level,
     rgbft c = pigment_at(l->pigment, sf.p);
     rgb col = rgbft_rgb(c);
     const finish *f = l->finish;
-    double opacity = t->legacy_opacity ? 1 - (c.f * rgb_max(col) + c.t)
-                                       : 1 - c.f - c.t;
-    rgb layer = rgb_mul(col, rgb_add(rgb_mul(f->ambient, s->ambient_light),
-                                     f->emission));
+    double opacity =
+        t->legacy_opacity ? 1 - (c.f * rgb_max(col) + c.t) : 1 - c.f - c.t;
+    rgb layer = rgb_mul(
+        col, rgb_add(rgb_mul(f->ambient, s->ambient_light), f->emission));
     layer = rgb_scale(layer, opacity);
     layer = rgb_add(layer, direct_light(t, &sf, f, col, opacity, st));
     result = rgb_add(result, rgb_mul(layer, filter));
     rgb rho = reflectivity(f, cos_i, cr.n_to / cr.n_from);
-    if (f->refl_metallic > 0) rho = metallic_tint(rho, col, f->refl_metallic, cos_i);
+    if (f->refl_metallic > 0)
+      rho = metallic_tint(rho, col, f->refl_metallic, cos_i);
     rgb pass = rgb_make(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t);
     /* conserve_energy: what is reflected is not also transmitted */
     if (f->conserve_energy)
@@ -387,7 +393,8 @@ static rgb interior_fade(const interior *in, rgb c, double d) {
     if (in->fade_power >= 1000)
       k[i] = exp(-(1 - base[i]) * d / in->fade_distance);
     else
-      k[i] = base[i] + (1 - base[i]) / (1 + pow(d / in->fade_distance, in->fade_power));
+      k[i] = base[i] +
+             (1 - base[i]) / (1 + pow(d / in->fade_distance, in->fade_power));
   }
   return rgb_make(c.r * k[0], c.g * k[1], c.b * k[2]);
 }
@@ -403,7 +410,7 @@ static rgb trace(const tracer *t, const ray *r, int level, double weight,
   hit h;
   rgb c;
   double dist;
-  uint32_t skip = kind == RAY_CAMERA ? OBJ_NO_IMAGE
+  uint32_t skip = kind == RAY_CAMERA      ? OBJ_NO_IMAGE
                   : kind == RAY_REFLECTED ? OBJ_NO_REFLECTION
                                           : 0;
   if (world_intersect(t->w, r, MIN_ISECT_DEPTH, MAX_DISTANCE, skip, &h)) {

@@ -38,7 +38,8 @@ static void add_unbounded(flat *f, const object *o) {
  * by one (POV-Ray's split_union, on by default).  A union that is
  * clipped, bounded or inverted acts as a whole and stays one object. */
 static void flatten(flat *f, arena *mem, object *o) {
-  bool plain = !object_n_clip(o) && !object_n_bound(o) && !(o->flags & OBJ_INVERSE);
+  bool plain =
+      !object_n_clip(o) && !object_n_bound(o) && !(o->flags & OBJ_INVERSE);
   if (o->ops == &union_ops && plain) {
     for (uint32_t i = 0; i < o->n_kids; i++) flatten(f, mem, o->kids[i]);
     return;
@@ -93,7 +94,8 @@ bool world_intersect(const world *w, const ray *r, double tmin, double tmax,
     const object *o = w->unbounded[i];
     if (o->flags & skip) continue;
     double limit = found ? nextafter(h->t, INFINITY) : tmax;
-    if (object_intersect(o, r, tmin, limit, &tmp) && hit_before(&tmp, o, found ? h : NULL)) {
+    if (object_intersect(o, r, tmin, limit, &tmp) &&
+        hit_before(&tmp, o, found ? h : NULL)) {
       tmp.top_id = o->id;
       *h = tmp;
       found = true;

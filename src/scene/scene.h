@@ -79,11 +79,11 @@ struct shape_ops;
 
 enum object_flags {
   OBJ_NO_SHADOW = 1 << 0,
-  OBJ_HOLLOW = 1 << 1,     /* accepted: matters only for media */
-  OBJ_HOLLOW_SET = 1 << 2, /* hollow given explicitly (on or off) */
-  OBJ_INVERSE = 1 << 3,    /* inside and outside swapped */
-  OBJ_NO_IMAGE = 1 << 4,   /* not seen by camera rays */
-  OBJ_NO_REFLECTION = 1 << 5, /* not seen in reflections */
+  OBJ_HOLLOW = 1 << 1,            /* accepted: matters only for media */
+  OBJ_HOLLOW_SET = 1 << 2,        /* hollow given explicitly (on or off) */
+  OBJ_INVERSE = 1 << 3,           /* inside and outside swapped */
+  OBJ_NO_IMAGE = 1 << 4,          /* not seen by camera rays */
+  OBJ_NO_REFLECTION = 1 << 5,     /* not seen in reflections */
   OBJ_DOUBLE_ILLUMINATE = 1 << 6, /* lit on both sides */
 };
 
@@ -106,12 +106,12 @@ typedef struct object_more {
 
 struct object {
   const struct shape_ops *ops;
-  void *shape;      /* the shape's own data, in object space */
-  xform *trans;     /* object space to world; NULL for identity */
-  texture *tex;     /* NULL: the default texture */
+  void *shape;  /* the shape's own data, in object space */
+  xform *trans; /* object space to world; NULL for identity */
+  texture *tex; /* NULL: the default texture */
   interior *interior;
-  light *light;     /* a light source is an object (it can be in a union) */
-  object **kids;    /* CSG children */
+  light *light;  /* a light source is an object (it can be in a union) */
+  object **kids; /* CSG children */
   uint32_t n_kids;
   uint32_t flags;
   /* order in the prepared scene: of two hits at the same distance the
@@ -130,7 +130,10 @@ static inline uint32_t object_n_bound(const object *o) {
 
 /* ---- Camera ----------------------------------------------------------- */
 
-typedef enum camera_kind { CAMERA_PERSPECTIVE, CAMERA_ORTHOGRAPHIC } camera_kind;
+typedef enum camera_kind {
+  CAMERA_PERSPECTIVE,
+  CAMERA_ORTHOGRAPHIC
+} camera_kind;
 
 typedef struct camera {
   camera_kind kind;
@@ -161,9 +164,9 @@ typedef struct scene {
 } scene;
 
 /* POV-Ray's defaults (POVRAY-PARITY.md). */
-#define SCENE_MAX_TRACE_LEVEL 5
+#define SCENE_MAX_TRACE_LEVEL       5
 #define SCENE_MAX_TRACE_LEVEL_LIMIT 256
-#define SCENE_ADC_BAILOUT (1.0 / 255.0)
+#define SCENE_ADC_BAILOUT           (1.0 / 255.0)
 
 void scene_init(scene *s);
 void scene_free(scene *s);

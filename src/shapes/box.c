@@ -61,8 +61,8 @@ static bool box_intersect(const object *o, const ray *r, double tmin,
   return false;
 }
 
-static int box_all_hits(const object *o, const ray *r, double tmin,
-                        double tmax, hit *out, int max) {
+static int box_all_hits(const object *o, const ray *r, double tmin, double tmax,
+                        hit *out, int max) {
   hit cand[2];
   if (!slabs(o->shape, r, cand)) return 0;
   return shape_emit_hits(cand, 2, fmax(tmin, BOX_TOLERANCE), tmax, out, max);
@@ -108,9 +108,8 @@ static void *box_copy(arena *a, const void *shape) {
   return arena_dup(a, shape, sizeof(box));
 }
 
-const shape_ops box_ops = {SHAPE_BOX,  box_intersect, box_all_hits,
-                           box_inside, box_normal,    box_bounds,
-                           box_absorb, box_copy};
+const shape_ops box_ops = {SHAPE_BOX,  box_intersect, box_all_hits, box_inside,
+                           box_normal, box_bounds,    box_absorb,   box_copy};
 
 object *box_new(arena *a, vec3 c1, vec3 c2) {
   box *b = ARENA_NEW(a, box);

@@ -36,11 +36,13 @@ static int candidates(const cone *c, const ray *r, hit cand[4]) {
   double b = 2 * (v3_dot(v0, vd) - k * hd * rad0);
   double cc = v3_dot(v0, v0) - rad0 * rad0;
   double t[2];
-  int m = fabs(a) > CONE_PARALLEL * v3_dot(r->d, r->d) ? roots_quadratic(a, b, cc, t)
-                                                     : roots_quadratic(0, b, cc, t);
+  int m = fabs(a) > CONE_PARALLEL * v3_dot(r->d, r->d)
+              ? roots_quadratic(a, b, cc, t)
+              : roots_quadratic(0, b, cc, t);
   for (int i = 0; i < m; i++) {
     double h = h0 + t[i] * hd;
-    if (h >= 0 && h <= c->len && c->r1 + k * h >= 0) cand[n++] = (hit){.t = t[i], .part = CONE_SIDE};
+    if (h >= 0 && h <= c->len && c->r1 + k * h >= 0)
+      cand[n++] = (hit){.t = t[i], .part = CONE_SIDE};
   }
   if (c->open || fabs(hd) < CONE_PARALLEL) return n;
   /* caps: the discs at heights 0 and len */

@@ -114,7 +114,8 @@ static bool meets_box(const object *o, uint32_t i, const ray *r, double tmin,
   if (!o->more || !o->more->kid_box || o->more->kid_unbounded[i]) return true;
   const bbox *b = &o->more->kid_box[i];
   stats_bbox();
-  double lo[3] = {b->lo.x, b->lo.y, b->lo.z}, hi[3] = {b->hi.x, b->hi.y, b->hi.z};
+  double lo[3] = {b->lo.x, b->lo.y, b->lo.z},
+         hi[3] = {b->hi.x, b->hi.y, b->hi.z};
   double org[3] = {r->o.x, r->o.y, r->o.z}, dir[3] = {r->d.x, r->d.y, r->d.z};
   for (int a = 0; a < 3; a++) {
     double inv = 1 / dir[a];
@@ -222,16 +223,20 @@ static int merge_all_hits(const object *o, const ray *r, double tmin,
   return filtered_hits(o, r, tmin, tmax, out, max, false);
 }
 
-const shape_ops union_ops = {SHAPE_UNION,  union_intersect, union_all_hits,
-                             union_inside, csg_normal,      union_bounds,
-                             NULL,         NULL};
-const shape_ops intersection_ops = {
-    SHAPE_INTERSECTION,  intersection_intersect, intersection_all_hits,
-    intersection_inside, csg_normal,             intersection_bounds,
-    NULL,                NULL};
-const shape_ops merge_ops = {SHAPE_MERGE,  merge_intersect, merge_all_hits,
-                             union_inside, csg_normal,      union_bounds,
-                             NULL,         NULL};
+const shape_ops union_ops = {
+    SHAPE_UNION, union_intersect, union_all_hits, union_inside,
+    csg_normal,  union_bounds,    NULL,           NULL};
+const shape_ops intersection_ops = {SHAPE_INTERSECTION,
+                                    intersection_intersect,
+                                    intersection_all_hits,
+                                    intersection_inside,
+                                    csg_normal,
+                                    intersection_bounds,
+                                    NULL,
+                                    NULL};
+const shape_ops merge_ops = {
+    SHAPE_MERGE, merge_intersect, merge_all_hits, union_inside,
+    csg_normal,  union_bounds,    NULL,           NULL};
 
 void csg_prepare(arena *a, object *o) {
   for (uint32_t i = 0; i < o->n_kids; i++) csg_prepare(a, o->kids[i]);
@@ -243,7 +248,8 @@ void csg_prepare(arena *a, object *o) {
   for (uint32_t i = 0; i < o->n_kids; i++) {
     const object *k = o->kids[i];
     /* an inverted child is everywhere but a hole: its box bounds nothing */
-    bool bounded = k->ops && !(k->flags & OBJ_INVERSE) && object_bounds(k, &m->kid_box[i]);
+    bool bounded =
+        k->ops && !(k->flags & OBJ_INVERSE) && object_bounds(k, &m->kid_box[i]);
     m->kid_unbounded[i] = !bounded;
   }
 }

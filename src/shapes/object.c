@@ -82,8 +82,10 @@ void object_transform(arena *a, object *o, const xform *t) {
   if (o->tex && !texture_is_plain(o->tex))
     o->tex = texture_transformed(a, o->tex, t);
   if (o->light) light_transform(o->light, t);
-  for (uint32_t i = 0; i < object_n_clip(o); i++) object_transform(a, o->more->clip[i], t);
-  for (uint32_t i = 0; i < object_n_bound(o); i++) object_transform(a, o->more->bound[i], t);
+  for (uint32_t i = 0; i < object_n_clip(o); i++)
+    object_transform(a, o->more->clip[i], t);
+  for (uint32_t i = 0; i < object_n_bound(o); i++)
+    object_transform(a, o->more->bound[i], t);
   if (o->n_kids) {
     for (uint32_t i = 0; i < o->n_kids; i++) object_transform(a, o->kids[i], t);
     return;
@@ -119,18 +121,19 @@ static bool inside_clip(const object *o, vec3 p) {
   return true;
 }
 
-static int raw_all_hits(const object *o, const ray *r, double tmin,
-                        double tmax, hit *out, int max) {
+static int raw_all_hits(const object *o, const ray *r, double tmin, double tmax,
+                        hit *out, int max) {
   if (o->trans) {
-    ray local = {xform_inv_point(o->trans, r->o), xform_inv_dir(o->trans, r->d)};
+    ray local = {xform_inv_point(o->trans, r->o),
+                 xform_inv_dir(o->trans, r->d)};
     return o->ops->all_hits(o, &local, tmin, tmax, out, max);
   }
   return o->ops->all_hits(o, r, tmin, tmax, out, max);
 }
 
 /* The hits of a clipped object: its own, kept where inside the clip. */
-static int clipped_hits(const object *o, const ray *r, double tmin,
-                        double tmax, hit *out, int max) {
+static int clipped_hits(const object *o, const ray *r, double tmin, double tmax,
+                        hit *out, int max) {
   hit tmp[SHAPE_MAX_HITS];
   int n = raw_all_hits(o, r, tmin, tmax, tmp, SHAPE_MAX_HITS), m = 0;
   for (int i = 0; i < n && m < max; i++) {
@@ -151,7 +154,8 @@ bool object_intersect(const object *o, const ray *r, double tmin, double tmax,
   bool found;
   h->obj = o; /* a CSG node replaces this with the child hit */
   if (o->trans) {
-    ray local = {xform_inv_point(o->trans, r->o), xform_inv_dir(o->trans, r->d)};
+    ray local = {xform_inv_point(o->trans, r->o),
+                 xform_inv_dir(o->trans, r->d)};
     found = o->ops->intersect(o, &local, tmin, tmax, h);
   } else {
     found = o->ops->intersect(o, r, tmin, tmax, h);
@@ -165,7 +169,7 @@ int object_all_hits(const object *o, const ray *r, double tmin, double tmax,
   if (object_n_bound(o) && !passes_bound(o, r, tmin, tmax)) return 0;
   for (int i = 0; i < max; i++) out[i].obj = NULL;
   int n = object_n_clip(o) ? clipped_hits(o, r, tmin, tmax, out, max)
-                    : raw_all_hits(o, r, tmin, tmax, out, max);
+                           : raw_all_hits(o, r, tmin, tmax, out, max);
   shape_count_test(o->ops->kind, n > 0);
   /* CSG nodes name the child hit; a primitive's hits are its own */
   for (int i = 0; i < n; i++)
@@ -232,7 +236,8 @@ static bool list_bounds(object *const *list, uint32_t n, bbox *b) {
 bool object_bounds(const object *o, bbox *b) {
   if (!o->ops) return false;
   if (o->flags & OBJ_INVERSE) return false; /* everything outside a hole */
-  if (object_n_bound(o)) return list_bounds(o->more->bound, o->more->n_bound, b);
+  if (object_n_bound(o))
+    return list_bounds(o->more->bound, o->more->n_bound, b);
   bool bounded = o->ops->bounds(o, b);
   if (bounded && o->trans) *b = bbox_transform(b, &o->trans->fwd);
   bbox cb;

@@ -58,9 +58,9 @@ static void *plane_copy(arena *a, const void *shape) {
   return arena_dup(a, shape, sizeof(plane));
 }
 
-const shape_ops plane_ops = {SHAPE_PLANE,  plane_intersect, shape_hits_by_stepping,
-                             plane_inside, plane_normal,    plane_bounds,
-                             plane_absorb, plane_copy};
+const shape_ops plane_ops = {
+    SHAPE_PLANE,  plane_intersect, shape_hits_by_stepping, plane_inside,
+    plane_normal, plane_bounds,    plane_absorb,           plane_copy};
 
 /* The caller has checked that normal is not the zero vector. */
 object *plane_new(arena *a, vec3 normal, double distance) {

@@ -16,8 +16,8 @@ typedef struct quadric {
 
 static double value_at(const quadric *q, vec3 p) {
   return q->a * p.x * p.x + q->b * p.y * p.y + q->c * p.z * p.z +
-         q->d * p.x * p.y + q->e * p.x * p.z + q->f * p.y * p.z +
-         q->g * p.x + q->h * p.y + q->i * p.z + q->j;
+         q->d * p.x * p.y + q->e * p.x * p.z + q->f * p.y * p.z + q->g * p.x +
+         q->h * p.y + q->i * p.z + q->j;
 }
 
 /* The quadratic in t of the surface along the ray. */
@@ -27,7 +27,8 @@ static int roots_along(const quadric *q, const ray *r, double t[2]) {
              q->d * d.x * d.y + q->e * d.x * d.z + q->f * d.y * d.z;
   double b = 2 * (q->a * o.x * d.x + q->b * o.y * d.y + q->c * o.z * d.z) +
              q->d * (o.x * d.y + o.y * d.x) + q->e * (o.x * d.z + o.z * d.x) +
-             q->f * (o.y * d.z + o.z * d.y) + q->g * d.x + q->h * d.y + q->i * d.z;
+             q->f * (o.y * d.z + o.z * d.y) + q->g * d.x + q->h * d.y +
+             q->i * d.z;
   return roots_quadratic(a, b, value_at(q, o), t);
 }
 
@@ -52,7 +53,8 @@ static int quadric_all_hits(const object *o, const ray *r, double tmin,
   int n = roots_along(o->shape, r, t);
   hit cand[2];
   for (int k = 0; k < n; k++) cand[k] = (hit){.t = t[k], .part = 0};
-  return shape_emit_hits(cand, n, fmax(tmin, QUADRIC_TOLERANCE), tmax, out, max);
+  return shape_emit_hits(cand, n, fmax(tmin, QUADRIC_TOLERANCE), tmax, out,
+                         max);
 }
 
 static bool quadric_inside(const object *o, vec3 p) {
@@ -81,9 +83,9 @@ static void *quadric_copy(arena *a, const void *shape) {
   return arena_dup(a, shape, sizeof(quadric));
 }
 
-const shape_ops quadric_ops = {SHAPE_QUADRIC,  quadric_intersect, quadric_all_hits,
-                               quadric_inside, quadric_normal,    quadric_bounds,
-                               quadric_absorb, quadric_copy};
+const shape_ops quadric_ops = {
+    SHAPE_QUADRIC,  quadric_intersect, quadric_all_hits, quadric_inside,
+    quadric_normal, quadric_bounds,    quadric_absorb,   quadric_copy};
 
 object *quadric_new(arena *a, const double coef[10]) {
   quadric *q = ARENA_NEW(a, quadric);

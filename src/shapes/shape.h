@@ -28,16 +28,16 @@ typedef struct hit {
 } hit;
 
 /* Shape kinds, in the order of the statistics table. */
-#define SHAPE_KINDS(X)                                                        \
-  X(SPHERE, "Sphere")                                                         \
-  X(PLANE, "Plane")                                                           \
-  X(BOX, "Box")                                                               \
-  X(CYLINDER, "Cylinder")                                                     \
-  X(CONE, "Cone")                                                             \
-  X(DISC, "Disc")                                                             \
-  X(QUADRIC, "Quadric")                                                       \
-  X(UNION, "CSG Union")                                                       \
-  X(INTERSECTION, "CSG Intersection")                                         \
+#define SHAPE_KINDS(X)                                                         \
+  X(SPHERE, "Sphere")                                                          \
+  X(PLANE, "Plane")                                                            \
+  X(BOX, "Box")                                                                \
+  X(CYLINDER, "Cylinder")                                                      \
+  X(CONE, "Cone")                                                              \
+  X(DISC, "Disc")                                                              \
+  X(QUADRIC, "Quadric")                                                        \
+  X(UNION, "CSG Union")                                                        \
+  X(INTERSECTION, "CSG Intersection")                                          \
   X(MERGE, "CSG Merge")
 
 typedef enum shape_kind {
@@ -126,7 +126,8 @@ bool object_bounds(const object *o, bbox *b);
 /* The tie rule: does hit a, on the object `top` of the prepared scene
  * that produced it, come before the best hit so far (NULL for none)?
  * Nearer wins; at the same distance the object earlier in the scene. */
-static inline bool hit_before(const hit *a, const object *top, const hit *best) {
+static inline bool hit_before(const hit *a, const object *top,
+                              const hit *best) {
   if (!best) return true;
   if (a->t != best->t) return a->t < best->t;
   return top->id > best->top_id;

@@ -8,7 +8,7 @@
 /* Blocks are at least this big; larger requests get a block of their
  * own. */
 #define ARENA_BLOCK_BYTES (256u * 1024u)
-#define ARENA_ALIGN 16u
+#define ARENA_ALIGN       16u
 
 struct arena_block {
   arena_block *prev;

@@ -28,7 +28,7 @@ arena_mark arena_save(const arena *a);
 void arena_release(arena *a, arena_mark m);
 void arena_free(arena *a);
 
-#define ARENA_NEW(a, type) ((type *)arena_zalloc((a), sizeof(type)))
+#define ARENA_NEW(a, type)      ((type *)arena_zalloc((a), sizeof(type)))
 #define ARENA_ARRAY(a, type, n) ((type *)arena_zalloc((a), sizeof(type) * (n)))
 
 /* malloc and friends that end the program with a message when memory

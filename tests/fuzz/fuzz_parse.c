@@ -18,7 +18,7 @@
 /* Limits for fuzzing: far below the real ones, well above what a scene
  * written by hand needs to show a bug. */
 #define FUZZ_LOOP_LIMIT 2000
-#define FUZZ_MAX_INPUT 65536
+#define FUZZ_MAX_INPUT  65536
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (size > FUZZ_MAX_INPUT) return 0;

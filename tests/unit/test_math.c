@@ -26,7 +26,8 @@ static void vectors(void **state) {
   vec3 a = v3(1, 2, 3), b = v3(-4, 5, 0.5);
   assert_true(v3_dot(a, b) == -4 + 10 + 1.5);
   assert_vec_near(v3_cross(v3(1, 0, 0), v3(0, 1, 0)), v3(0, 0, 1), 0);
-  assert_vec_near(v3_cross(a, b), v3(2 * 0.5 - 3 * 5, 3 * -4 - 1 * 0.5, 1 * 5 - 2 * -4), 0);
+  assert_vec_near(v3_cross(a, b),
+                  v3(2 * 0.5 - 3 * 5, 3 * -4 - 1 * 0.5, 1 * 5 - 2 * -4), 0);
   assert_true(fabs(v3_len(v3_norm(b)) - 1) < CLOSE);
   /* the zero vector stays zero instead of becoming NaN */
   assert_vec_near(v3_norm(v3(0, 0, 0)), v3(0, 0, 0), 0);
@@ -40,7 +41,8 @@ static void rotations_match_povray(void **state) {
   assert_vec_near(vec_rotate(v3(1, 0, 0), v3(0, 0, 90)), v3(0, 1, 0), CLOSE);
   assert_vec_near(vec_rotate(v3(1, 2, 3), v3(10, 20, 30)),
                   v3(1.0674, 2.2891, 2.7606), 5e-5);
-  assert_vec_near(vec_axis_rotate(v3(0, 1, 0), v3(1, 0, 0), 90), v3(0, 0, 1), CLOSE);
+  assert_vec_near(vec_axis_rotate(v3(0, 1, 0), v3(1, 0, 0), 90), v3(0, 0, 1),
+                  CLOSE);
   assert_vec_near(vec_axis_rotate(v3(1, 2, 3), v3(1, 1, 0), 30),
                   v3(2.1276, 0.8724, 2.9516), 5e-5);
 }
@@ -71,7 +73,8 @@ static void inverses(void **state) {
     vec3 p = v3(rnd() * 5, rnd() * 5, rnd() * 5);
     vec3 back = xform_inv_point(&t, xform_point(&t, p));
     if (v3_len(v3_sub(back, p)) > 1e-9)
-      fail_msg("round trip %d (seed %u) off by %g", k, seed, v3_len(v3_sub(back, p)));
+      fail_msg("round trip %d (seed %u) off by %g", k, seed,
+               v3_len(v3_sub(back, p)));
   }
 }
 
@@ -90,7 +93,8 @@ static void normals_stay_perpendicular(void **state) {
   srand(777);
   for (int k = 0; k < 1000; k++) {
     xform t, step;
-    xform_scale(&t, v3(0.2 + fabs(rnd()) * 4, 0.2 + fabs(rnd()) * 4, 0.2 + fabs(rnd()) * 4));
+    xform_scale(&t, v3(0.2 + fabs(rnd()) * 4, 0.2 + fabs(rnd()) * 4,
+                       0.2 + fabs(rnd()) * 4));
     double m[12] = {1, rnd(), rnd(), rnd(), 1, rnd(), 0, 0, 1, 0, 0, 0};
     assert_true(xform_from_matrix(&step, m));
     xform_then(&t, &step);

@@ -83,20 +83,22 @@ static void declare_then_if(void **state) {
  * #debug after it runs. */
 static void statement_before_next_directive(void **state) {
   (void)state;
-  assert_true(parse("#declare N = 0;\n"
-                    "#while (N < 3) sphere { <N, 0, 0>, 1 } #declare N = N + 1; #end\n"
-                    "#debug concat(\"N=\", str(N, 0, 0), \"\\n\")\n"));
+  assert_true(
+      parse("#declare N = 0;\n"
+            "#while (N < 3) sphere { <N, 0, 0>, 1 } #declare N = N + 1; #end\n"
+            "#debug concat(\"N=\", str(N, 0, 0), \"\\n\")\n"));
   assert_int_equal(sc.n_objects, 3);
   assert_string_equal(messages(), "N=3\n");
 }
 
 static void expressions(void **state) {
   (void)state;
-  assert_true(parse("#declare V = <1, 2, 3> * 2 - 1;\n"
-                    "#declare F = -2 * 3 + (1 < 2) + max(1, 5, 3);\n"
-                    "#declare C = rgb 1 + 0.5;\n"
-                    "#debug concat(vstr(3, V, \",\", 0, 1), \" \", str(F, 0, 1), \" \","
-                    " vstr(5, C, \",\", 0, 2), \"\\n\")\n"));
+  assert_true(
+      parse("#declare V = <1, 2, 3> * 2 - 1;\n"
+            "#declare F = -2 * 3 + (1 < 2) + max(1, 5, 3);\n"
+            "#declare C = rgb 1 + 0.5;\n"
+            "#debug concat(vstr(3, V, \",\", 0, 1), \" \", str(F, 0, 1), \" \","
+            " vstr(5, C, \",\", 0, 2), \"\\n\")\n"));
   assert_string_equal(messages(), "1.0,3.0,5.0 0.0 1.50,1.50,1.50,0.00,0.00\n");
 }
 
@@ -104,29 +106,29 @@ static void syntax_error_position(void **state) {
   (void)state;
   assert_false(parse("camera { location <0,0,-5> look_at 0 }\n"
                      "sphere { 0, 1 translate }\n"));
-  assert_string_equal(messages(),
-                      "t.pov:2:25: error: unexpected '}'; expected an expression\n"
-                      " sphere { 0, 1 translate }\n"
-                      "                         ^\n");
+  assert_string_equal(
+      messages(), "t.pov:2:25: error: unexpected '}'; expected an expression\n"
+                  " sphere { 0, 1 translate }\n"
+                  "                         ^\n");
 }
 
 static void unexpected_keyword(void **state) {
   (void)state;
   assert_false(parse("sphere { 0, 1 } camera { location 0 look_at z sphere }"));
-  assert_string_equal(messages(),
-                      "t.pov:1:47: error: unexpected 'sphere'\n"
-                      " sphere { 0, 1 } camera { location 0 look_at z sphere }\n"
-                      "                                               ^\n");
+  assert_string_equal(
+      messages(), "t.pov:1:47: error: unexpected 'sphere'\n"
+                  " sphere { 0, 1 } camera { location 0 look_at z sphere }\n"
+                  "                                               ^\n");
 }
 
 static void undeclared_identifier_suggests(void **state) {
   (void)state;
   assert_false(parse("#declare Radius = 2;\nsphere { 0, Raduis }\n"));
-  assert_string_equal(messages(),
-                      "t.pov:2:13: error: undeclared identifier 'Raduis'; did you "
-                      "mean 'Radius'?\n"
-                      " sphere { 0, Raduis }\n"
-                      "             ^\n");
+  assert_string_equal(
+      messages(), "t.pov:2:13: error: undeclared identifier 'Raduis'; did you "
+                  "mean 'Radius'?\n"
+                  " sphere { 0, Raduis }\n"
+                  "             ^\n");
 }
 
 static void error_in_macro_shows_call(void **state) {
@@ -142,44 +144,49 @@ static void error_in_macro_shows_call(void **state) {
 static void unclosed_if_names_opening(void **state) {
   (void)state;
   assert_false(parse("sphere { 0, 1 }\n#if (1)\nbox { 0, 1 }\n"));
-  assert_string_equal(messages(),
-                      "t.pov:2:1: error: #if has no matching #end\n"
-                      " #if (1)\n"
-                      " ^\n");
+  assert_string_equal(messages(), "t.pov:2:1: error: #if has no matching #end\n"
+                                  " #if (1)\n"
+                                  " ^\n");
 }
 
 static void type_errors_name_kinds(void **state) {
   (void)state;
   assert_false(parse("sphere { 0, <1, 2, 3> }\n"));
-  assert_string_equal(messages(),
-                      "t.pov:1:13: error: the radius of a sphere must be a float, "
-                      "not a vector\n"
-                      " sphere { 0, <1, 2, 3> }\n"
-                      "             ^\n");
+  assert_string_equal(
+      messages(), "t.pov:1:13: error: the radius of a sphere must be a float, "
+                  "not a vector\n"
+                  " sphere { 0, <1, 2, 3> }\n"
+                  "             ^\n");
 }
 
 /* Macros: arguments bound in a new scope, identifiers by reference. */
 static void macros(void **state) {
   (void)state;
-  assert_true(parse("#macro Inc(V) #declare V = V + 1; #end\n"
-                    "#macro Twice(X) (2 * X) #end\n"
-                    "#declare K = 5; Inc(K) Inc(K)\n"
-                    "#declare T = Twice(K + 1);\n"
-                    "#debug concat(str(K, 0, 0), \" \", str(T, 0, 0), \"\\n\")\n"));
+  assert_true(
+      parse("#macro Inc(V) #declare V = V + 1; #end\n"
+            "#macro Twice(X) (2 * X) #end\n"
+            "#declare K = 5; Inc(K) Inc(K)\n"
+            "#declare T = Twice(K + 1);\n"
+            "#debug concat(str(K, 0, 0), \" \", str(T, 0, 0), \"\\n\")\n"));
   assert_string_equal(messages(), "7 16\n");
 }
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test_setup_teardown(parses_objects_and_camera, setup, teardown),
+      cmocka_unit_test_setup_teardown(parses_objects_and_camera, setup,
+                                      teardown),
       cmocka_unit_test_setup_teardown(declare_then_if, setup, teardown),
-      cmocka_unit_test_setup_teardown(statement_before_next_directive, setup, teardown),
+      cmocka_unit_test_setup_teardown(statement_before_next_directive, setup,
+                                      teardown),
       cmocka_unit_test_setup_teardown(expressions, setup, teardown),
       cmocka_unit_test_setup_teardown(syntax_error_position, setup, teardown),
       cmocka_unit_test_setup_teardown(unexpected_keyword, setup, teardown),
-      cmocka_unit_test_setup_teardown(undeclared_identifier_suggests, setup, teardown),
-      cmocka_unit_test_setup_teardown(error_in_macro_shows_call, setup, teardown),
-      cmocka_unit_test_setup_teardown(unclosed_if_names_opening, setup, teardown),
+      cmocka_unit_test_setup_teardown(undeclared_identifier_suggests, setup,
+                                      teardown),
+      cmocka_unit_test_setup_teardown(error_in_macro_shows_call, setup,
+                                      teardown),
+      cmocka_unit_test_setup_teardown(unclosed_if_names_opening, setup,
+                                      teardown),
       cmocka_unit_test_setup_teardown(type_errors_name_kinds, setup, teardown),
       cmocka_unit_test_setup_teardown(macros, setup, teardown),
   };

@@ -16,7 +16,8 @@
 static arena mem;
 
 static void near(double got, double want, double eps) {
-  if (fabs(got - want) > eps) fail_msg("%.17g is not %.17g (+-%g)", got, want, eps);
+  if (fabs(got - want) > eps)
+    fail_msg("%.17g is not %.17g (+-%g)", got, want, eps);
 }
 
 static bool shoot(const object *o, vec3 from, vec3 dir, hit *h) {
@@ -76,7 +77,8 @@ static void plane_hits(void **state) {
 
 static void box_hits(void **state) {
   (void)state;
-  object *b = box_new(&mem, v3(1, 1, 1), v3(-1, -2, -1)); /* corners in any order */
+  object *b =
+      box_new(&mem, v3(1, 1, 1), v3(-1, -2, -1)); /* corners in any order */
   hit h;
   assert_true(shoot(b, v3(0, 10, 0), v3(0, -1, 0), &h));
   near(h.t, 9, 1e-12);
@@ -148,15 +150,17 @@ static void bvh_matches_brute_force(void **state) {
   bbox *boxes = malloc(N * sizeof *boxes);
   for (int i = 0; i < N; i++) {
     vec3 c = v3(rnd() * 20, rnd() * 20, rnd() * 20);
-    object *o = i % 3 ? sphere_new(&mem, c, 0.05 + fabs(rnd()) * 0.5)
-                      : box_new(&mem, c, v3_add(c, v3(fabs(rnd()), fabs(rnd()), 0.3)));
+    object *o =
+        i % 3 ? sphere_new(&mem, c, 0.05 + fabs(rnd()) * 0.5)
+              : box_new(&mem, c, v3_add(c, v3(fabs(rnd()), fabs(rnd()), 0.3)));
     objs[i] = o;
     assert_true(object_bounds(o, &boxes[i]));
   }
   bvh tree;
   bvh_build(&tree, objs, boxes, N);
   for (int k = 0; k < RAYS; k++) {
-    ray r = {v3(rnd() * 25, rnd() * 25, rnd() * 25), v3_norm(v3(rnd(), rnd(), rnd()))};
+    ray r = {v3(rnd() * 25, rnd() * 25, rnd() * 25),
+             v3_norm(v3(rnd(), rnd(), rnd()))};
     hit a, b = {0, NULL, 0};
     bool fa = bvh_intersect(&tree, &r, 1e-4, 1e7, 0, &a);
     bool fb = false;
