@@ -118,7 +118,7 @@ EXTRA_DIST += tests/lang.tap tests/scenes.tap tests/cli.tap tests/regen-refs tes
 
 # an in-tree build leaves test logs beside the cases
 dist-hook:
-	rm -f $(distdir)/tests/*/*.log $(distdir)/tests/*/*.trs
+	rm -f $(distdir)/tests/*/*.log $(distdir)/tests/*/*.trs $(distdir)/tests/lang/tmp-*
 	rm -rf $(distdir)/bench/results/tmp
 
 clean-local:

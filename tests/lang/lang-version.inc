@@ -1,0 +1,2 @@
+// Helper for version-in-include.
+#version 3.5;
