@@ -367,6 +367,13 @@ start:
 | START_ARG arg_value ','     { L->result = $2; L->result_term = ','; YYACCEPT; }
 | START_ARG arg_value ')'     { L->result = $2; L->result_term = ')'; YYACCEPT; }
 | START_FLOAT expr ';'        { L->result = $2; YYACCEPT; }
+/* #version 3.7 with no ';': POV-Ray warns and goes on, and so does scry;
+ * the token read ahead belongs to what follows */
+| START_FLOAT expr %prec OPT_COMMA
+    { diag_warning(@2, "expected ';' after #version %g (POV-Ray goes on without it)",
+                   $2.kind == VAL_FLOAT ? $2.u.v[0] : 0.0);
+      if (yychar != YYEMPTY && yychar != END) source_push_back(L, yychar, &yylval, yylloc);
+      L->result = $2; YYACCEPT; }
 | START_STRING string         { L->result = $2; YYACCEPT; }
 | START_FOR expr ',' expr ')' { L->result = expr_pack(L, @2, 2, V2($2, $4)); YYACCEPT; }
 | START_FOR expr ',' expr ',' expr ')'
@@ -394,7 +401,7 @@ decl_value:
 | transform_block             { $$ = eval_transform_value(L, $1); }
 | array_value
 | function_value
-| any_id
+| any_id                      { $$ = eval_copy_array(L, $1); }
 ;
 
 arg_value:
@@ -898,13 +905,15 @@ defined_arg:
 | MACRO_ID { $$ = 1; }
 ;
 
+/* Commas between components are optional, as in POV-Ray: <1 -2 3> is
+ * <1-2, 3>, since an expression goes on as long as it can. */
 vector:
-  '<' expr ',' expr '>'       { $$ = expr_pack(L, @1, 2, V2($2, $4)); }
-| '<' expr ',' expr ',' expr '>'
+  '<' expr opt_comma expr '>'       { $$ = expr_pack(L, @1, 2, V2($2, $4)); }
+| '<' expr opt_comma expr opt_comma expr '>'
     { $$ = expr_pack(L, @1, 3, (value[]){$2, $4, $6}); }
-| '<' expr ',' expr ',' expr ',' expr '>'
+| '<' expr opt_comma expr opt_comma expr opt_comma expr '>'
     { $$ = expr_pack(L, @1, 4, (value[]){$2, $4, $6, $8}); }
-| '<' expr ',' expr ',' expr ',' expr ',' expr '>'
+| '<' expr opt_comma expr opt_comma expr opt_comma expr opt_comma expr '>'
     { $$ = expr_pack(L, @1, 5, (value[]){$2, $4, $6, $8, $10}); }
 ;
 
@@ -1118,6 +1127,43 @@ static const char *symbol_text(yysymbol_kind_t sym) {
   return buf;
 }
 
+static bool is_operator_symbol(yysymbol_kind_t s) {
+  static const int ops[] = {'+', '-', '*', '/', '<', '>', '=', LE, GE, NE,
+                            '&', '|', '?', ':'};
+  for (size_t i = 0; i < sizeof ops / sizeof *ops; i++)
+    if (s == YYTRANSLATE(ops[i])) return true;
+  return false;
+}
+
+static bool is_compare_symbol(yysymbol_kind_t s) {
+  static const int ops[] = {'<', '>', '=', LE, GE, NE};
+  for (size_t i = 0; i < sizeof ops / sizeof *ops; i++)
+    if (s == YYTRANSLATE(ops[i])) return true;
+  return false;
+}
+
+/* Identifier tokens that stand for a whole thing, never a number. */
+static bool is_whole_thing_id(int tok) {
+  switch (tok) {
+  case OBJECT_ID: case TEXTURE_ID: case PIGMENT_ID: case FINISH_ID:
+  case INTERIOR_ID: case TRANSFORM_ID: case CAMERA_ID: case ARRAY_ID:
+  case STRING_ID: case FUNCTION_ID: case MACRO_ID:
+    return true;
+  default: return false;
+  }
+}
+
+static const char *article(const char *word) {
+  return strchr("aeiou", word[0]) ? "an" : "a";
+}
+
+/* The token number of a symbol, for comparing with what the source sent. */
+static int yysymbol_token(yysymbol_kind_t s) {
+  for (int t = 0; t <= YYMAXUTOK; t++)
+    if (YYTRANSLATE(t) == s) return t;
+  return -1;
+}
+
 /* Expected tokens are listed when there are few; where an expression
  * may start (dozens of tokens) the message says "an expression". */
 static int yyreport_syntax_error(const yypcontext_t *ctx, struct lang *L) {
@@ -1146,12 +1192,62 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct lang *L) {
   }
   yysymbol_kind_t expected[YYNTOKENS];
   int n = yypcontext_expected_tokens(ctx, expected, YYNTOKENS);
-  bool expr = false;
-  for (int i = 0; i < n; i++) expr |= expected[i] == YYSYMBOL_NUMBER;
+  bool expr = false, want_paren = false, want_brace = false;
+  bool want_string = false, only_compare = n > 0;
+  for (int i = 0; i < n; i++) {
+    yysymbol_kind_t e = expected[i];
+    expr |= e == YYSYMBOL_NUMBER;
+    want_paren |= e == YYTRANSLATE(')');
+    want_brace |= e == YYTRANSLATE('}');
+    want_string |= e == YYSYMBOL_STRING;
+    only_compare &= is_compare_symbol(e);
+  }
+  /* the identifier the parser just read, when it is the culprit */
+  char name[96] = "";
+  if (L->last_tok_sym != SYM_NONE && L->last_tok == yysymbol_token(bad))
+    snprintf(name, sizeof name, " %s", sym_name(L->last_tok_sym));
+  if (is_operator_symbol(bad) && L->prev_tok_sym != SYM_NONE &&
+      is_whole_thing_id(L->prev_tok)) {
+    /* Ball + 1, A * 2 with A an array, S + "x" with S a string */
+    const char *what = lex_token_name(L->prev_tok);
+    diag_error(L->prev_loc, "%s is %s %s: it cannot be used with %s%s",
+               sym_name(L->prev_tok_sym), article(what), what, symbol_text(bad),
+               L->prev_tok == ARRAY_ID ? " (an element is A[i])"
+               : L->prev_tok == STRING_ID ? " (join strings with concat())" : "");
+    return 0;
+  }
+  if ((bad == YYSYMBOL_STRING || bad == YYSYMBOL_STRING_ID) && L->n_fns > 0) {
+    diag_error(*at, "a function works on numbers only: strings cannot be used "
+               "inside a function");
+    return 0;
+  }
+  if (only_compare) {
+    /* after a string inside an expression: concat((A ? "yes" : "no")) */
+    diag_error(*at, "unexpected %s after a string: in an expression a string "
+               "can only be compared with another one (?: and arithmetic "
+               "need numbers)", symbol_text(bad));
+    return 0;
+  }
   char msg[640];
-  int len = snprintf(msg, sizeof msg, "unexpected %s",
-                     bad == YYSYMBOL_YYEMPTY ? "token" : symbol_text(bad));
-  if (expr) {
+  int len = snprintf(msg, sizeof msg, "unexpected %s%s",
+                     bad == YYSYMBOL_YYEMPTY ? "token" : symbol_text(bad), name);
+  srcloc open_at;
+  int open = source_unclosed(L, &open_at);
+  /* after a complete operand, what is missing is the closing token */
+  bool after_operand = source_ends_operand(L->prev_tok);
+  if (open == '(' && after_operand && (want_paren || !expr)) {
+    len += snprintf(msg + len, sizeof msg - (size_t)len, "; expected ')'");
+    diag_error(*at, "%s", msg);
+    diag_note(open_at, "the '(' opened here is not closed");
+    return 0;
+  } else if (open == '<' && after_operand && !want_brace) {
+    len += snprintf(msg + len, sizeof msg - (size_t)len, "; expected ',' or '>'");
+    diag_error(*at, "%s", msg);
+    diag_note(open_at, "the vector that begins here is not closed");
+    return 0;
+  } else if (want_string && !expr) {
+    len += snprintf(msg + len, sizeof msg - (size_t)len, "; expected a string");
+  } else if (expr) {
     len += snprintf(msg + len, sizeof msg - (size_t)len, "; expected an expression");
   } else if (n > 0 && n <= MAX_EXPECTED) {
     len += snprintf(msg + len, sizeof msg - (size_t)len, "; expected ");

@@ -873,10 +873,28 @@ static bool fill_array(lang *L, varray *a, int d, const ast *list, size_t *at) {
     if (nested) {
       if (!fill_array(L, a, d + 1, it, at)) return false;
     } else {
+      if (*at > 0 && !value_same_kind(&a->elem[0], &it->v[0])) {
+        diag_error(it->loc,
+                   "an array holds one kind of value: this %s "
+                   "cannot join its %ss",
+                   value_kind_name((value_kind)it->v[0].kind),
+                   value_kind_name((value_kind)a->elem[0].kind));
+        return false;
+      }
       a->elem[(*at)++] = it->v[0];
     }
   }
   return true;
+}
+
+value eval_copy_array(lang *L, value v) {
+  if (v.kind != VAL_ARRAY) return v;
+  const varray *a = v.u.arr;
+  varray *c = arena_dup(L->mem, a, sizeof *a);
+  c->elem = arena_alloc(L->mem, a->n * sizeof *c->elem);
+  for (size_t i = 0; i < a->n; i++) c->elem[i] = eval_copy_array(L, a->elem[i]);
+  v.u.arr = c;
+  return v;
 }
 
 value eval_array(lang *L, srcloc at, ast_list dims, ast *init) {
@@ -917,8 +935,9 @@ value eval_dimension_size(lang *L, value array, value dim, srcloc at) {
   const varray *a = array.u.arr;
   int i = value_to_int(d);
   if (i < 1 || i > a->ndims) {
-    diag_error(at, "dimension_size: the array has %d dimension%s, not %g",
-               a->ndims, a->ndims == 1 ? "" : "s", d);
+    /* POV-Ray answers 0 */
+    diag_warning(at, "dimension_size: the array has %d dimension%s, not %g: 0",
+                 a->ndims, a->ndims == 1 ? "" : "s", d);
     return value_float(0);
   }
   return value_float(a->dims[i - 1]);

@@ -24,6 +24,9 @@ value eval_transform_value(struct lang *L, ast *node);
 
 /* array[N]...: a new array, filled from the initializer list if any. */
 value eval_array(struct lang *L, srcloc at, ast_list dims, ast *init);
+/* A copy of an array value (arrays inside it too), for #declare B = A:
+ * POV-Ray copies, so changing B later leaves A alone. */
+value eval_copy_array(struct lang *L, value v);
 value eval_dimension_size(struct lang *L, value array, value dim, srcloc at);
 /* inside(O, P), min_extent(O), max_extent(O), trace(O, A, B [, N]) */
 value eval_inside(struct lang *L, value obj, value p, srcloc at);

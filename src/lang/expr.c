@@ -251,9 +251,9 @@ value expr_constant(lang *L, int keyword, srcloc at) {
   case K_INITIAL_FRAME:
   case K_FINAL_FRAME:
   case K_FRAME_NUMBER:
-    /* no animation: frame 0 of one, clock 0 */
+  case K_CLOCK_DELTA:
+    /* no animation: frame 0 of one, clock 0, no step */
     return value_float(0);
-  case K_CLOCK_DELTA: return value_float(1);
   case K_IMAGE_WIDTH: return value_float(L->opt->image_width);
   case K_IMAGE_HEIGHT: return value_float(L->opt->image_height);
   case K_NOW: {
@@ -384,7 +384,7 @@ static const builtin builtins[] = {
     {K_CEIL, "f"},          {K_COS, "f"},          {K_COSH, "f"},
     {K_DEGREES, "f"},       {K_DIV, "ff"},         {K_EXP, "f"},
     {K_FLOOR, "f"},         {K_INT, "f"},          {K_LN, "f"},
-    {K_LOG, "f"},           {K_MAX, "ff*"},        {K_MIN, "ff*"},
+    {K_LOG, "f"},           {K_MAX, "f*"},         {K_MIN, "f*"},
     {K_MOD, "ff"},          {K_POW, "ff"},         {K_RADIANS, "f"},
     {K_SELECT, "faa?a"},    {K_SIN, "f"},          {K_SINH, "f"},
     {K_SQRT, "f"},          {K_STRCMP, "ss"},      {K_STRLEN, "s"},
@@ -439,8 +439,8 @@ static bool check_args(const builtin *b, srcloc at, ast **argv, int argc) {
       diag_error(at, "%s() takes %d argument%s, not %d", fn_name(b->token), min,
                  min == 1 ? "" : "s", argc);
     else if (max >= (1 << 20))
-      diag_error(at, "%s() takes at least %d arguments, not %d",
-                 fn_name(b->token), min, argc);
+      diag_error(at, "%s() takes at least %d argument%s, not %d",
+                 fn_name(b->token), min, min == 1 ? "" : "s", argc);
     else
       diag_error(at, "%s() takes %d to %d arguments, not %d", fn_name(b->token),
                  min, max, argc);
@@ -545,8 +545,11 @@ static value call_string(lang *L, int fn, srcloc at, ast **argv, int argc) {
       diag_error(at, "vstr(%d, ...): the vector has %d components", n, v->dim);
       return string_result(L, "");
     }
-    double c[5];
-    value_components(v, n, c);
+    double c[5] = {0};
+    if (v->kind == VAL_FLOAT)
+      c[0] = v->u.v[0]; /* POV-Ray: a float fills the first component only */
+    else
+      value_components(v, n, c);
     const vstring *sep = argv[2]->v[0].u.str;
     int len = value_to_int(argv[3]->v[0].u.v[0]),
         prec = value_to_int(argv[4]->v[0].u.v[0]);
@@ -590,7 +593,8 @@ static value call_vector(lang *L, int fn, srcloc at, ast **argv) {
     return value_vec3(vec_axis_rotate(a, b, argv[2]->v[0].u.v[0]));
   case K_VNORMALIZE:
     if (v3_len(a) == 0) {
-      diag_error(at, "vnormalize() of the zero vector");
+      /* POV-Ray warns and goes on with <0, 0, 0> */
+      diag_warning(at, "vnormalize() of the zero vector gives <0, 0, 0>");
       return value_vec3(a);
     }
     return value_vec3(v3_norm(a));
@@ -635,10 +639,8 @@ static value call_number(lang *L, int fn, srcloc at, ast **argv, int argc) {
   case K_POW: return value_float(pow(a, b));
   case K_DIV:
   case K_MOD:
-    if (b == 0) {
-      diag_error(at, "%s(): division by zero", name);
-      return value_float(0);
-    }
+    /* POV-Ray goes on, as after 1/0 */
+    if (b == 0) diag_warning(at, "%s(): division by zero", name);
     return value_float(fn == K_DIV ? trunc(a / b) : fmod(a, b));
   case K_MIN:
   case K_MAX: {

@@ -51,10 +51,15 @@ static int skip_separators(vfile *f) {
 }
 
 bool fileio_at_end(vfile *f) {
-  int c = skip_separators(f);
+  int c;
+  do {
+    c = next_char(f);
+  } while (c != EOF && isspace(c));
   if (c == EOF) return true;
+  /* a comma after the last item keeps the file open (POV-Ray: the next
+     #read finds the end) */
+  if (c == ',') return false;
   ungetc(c, f->fp);
-  if (c == '\n') f->line--;
   return false;
 }
 

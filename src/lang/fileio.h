@@ -32,7 +32,8 @@ typedef enum read_result { READ_OK, READ_END, READ_BAD } read_result;
  * in err. */
 read_result fileio_read(struct lang *L, vfile *f, value *out, char *err,
                         size_t errsize);
-/* True when only separators remain before the end of the file. */
+/* After an item: true when only white space remains before the end of
+ * the file; a comma there is read, and keeps the file open. */
 bool fileio_at_end(vfile *f);
 /* Writes a value as POV-Ray does: strings as they are, floats with %g,
  * vectors as <a,b,c> followed by a space. */

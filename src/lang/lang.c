@@ -84,6 +84,8 @@ static void run(parse_job *job) {
   L.opt = job->opt;
   L.default_finish = arena_dup(L.mem, &finish_default, sizeof finish_default);
   L.default_pigment = &pigment_default;
+  /* what `version` reads before any #version: POV-Ray 3.7's own */
+  L.version = 3.7;
   parser_init();
   source_init(&L);
   char *dir = dir_of(job->f->path);

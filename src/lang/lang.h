@@ -83,6 +83,15 @@ typedef struct lang {
    * result the entry rule leaves */
   int start_token;
   int pending_token; /* a token the source sends before reading on */
+  /* its semantic value (a YYSTYPE) and place, when pushed back by the
+     parser: source_push_back() */
+  bool pending_has_value;
+  _Alignas(16) unsigned char pending_lval[64];
+  srcloc pending_loc;
+  /* defined(KEYWORD) is 0: the keyword's token, delivered as an undefined
+     name */
+  const struct srcfile *undefined_kw_file;
+  uint32_t undefined_kw_pos;
   value result;
   int result_term;
   int nesting; /* nested parses in progress */
@@ -109,6 +118,11 @@ typedef struct lang {
   int n_fns;
   /* the symbol of the last identifier delivered (for trace()'s normal) */
   sym_id last_ident;
+  /* the last two tokens delivered to the parser, for its messages; an
+     identifier's name is kept with it */
+  int last_tok, prev_tok;
+  srcloc last_loc, prev_loc;
+  sym_id last_tok_sym, prev_tok_sym, cur_tok_sym;
   /* the array element last delivered as UNDEFINED_ELEM, for messages */
   char undefined_elem[128];
 } lang;

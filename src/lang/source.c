@@ -280,15 +280,27 @@ static void do_if(lang *L, srcloc at) {
     skip_to_branch(L, at);
 }
 
-/* #ifdef (IDENT) / #ifndef (IDENT) */
+static bool array_index(lang *L, const varray *a, sym_id name, srcloc at,
+                        size_t *flat, char *desc, size_t desc_size);
+
+/* #ifdef (IDENT) / #ifndef (IDENT), IDENT possibly an array element */
 static void do_ifdef(lang *L, bool negate, srcloc at) {
   sym_id s;
   srcloc nat;
   const char *name = negate ? "#ifndef" : "#ifdef";
   if (!expect_raw(L, '(', "'(' after #ifdef")) return;
   if (!expect_ident(L, name, &s, &nat)) return;
+  binding *b = sym_lookup(s);
+  bool defined = b != NULL;
+  if (b && b->val.kind == VAL_ARRAY && raw_peek(L, 0) == '[') {
+    /* #ifdef (A[i]): whether that element has a value */
+    size_t flat;
+    if (!array_index(L, b->val.u.arr, s, nat, &flat, L->undefined_elem,
+                     sizeof L->undefined_elem))
+      return;
+    defined = b->val.u.arr->elem[flat].kind != VAL_NONE;
+  }
   if (!expect_raw(L, ')', "')' after the identifier")) return;
-  bool defined = sym_lookup(s) != NULL;
   if (defined != negate)
     push_cond(L, COND_IF, at);
   else
@@ -581,6 +593,16 @@ static bool array_index(lang *L, const varray *a, sym_id name, srcloc at,
   return true;
 }
 
+/* After a declared string or block, an optional ';', which may follow
+ * the call of a macro that gave the value: the frames that the value
+ * used up (the macro's body) are left first.  frames: how many frames
+ * there were when the declaration began. */
+static void skip_optional_semicolon(lang *L, const value *v, int frames) {
+  if (value_is_numeric(v)) return;
+  while (L->src.n_frames > frames && top(L)->pos >= top(L)->end) pop_frame(L);
+  if (raw_peek(L, 0) == ';') top(L)->pos++;
+}
+
 /* #declare NAME[i]... = VALUE: assigns one element of an array. */
 static void declare_element(lang *L, sym_id s, srcloc nat) {
   binding *b = sym_lookup(s);
@@ -595,14 +617,15 @@ static void declare_element(lang *L, sym_id s, srcloc nat) {
   if (!array_index(L, a, s, nat, &flat, desc, sizeof desc)) return;
   if (!expect_raw(L, '=', "'=' after the array element")) return;
   value v;
+  int frame = L->src.n_frames;
   if (!lang_parse_nested(L, START_DECL, &v, NULL)) return;
-  if (!value_is_numeric(&v) && raw_peek(L, 0) == ';') top(L)->pos++;
+  skip_optional_semicolon(L, &v, frame);
   if (v.kind == VAL_NONE) return;
   /* POV-Ray's arrays hold one kind of value: the first one stored */
   for (size_t i = 0; i < a->n; i++) {
     const value *e = &a->elem[i];
     if (e->kind == VAL_NONE) continue;
-    if (e->kind != v.kind || (e->kind == VAL_VECTOR && e->dim != v.dim)) {
+    if (!value_same_kind(e, &v)) {
       diag_error(nat, "cannot store a %s in %s: its elements are %ss",
                  value_kind_name((value_kind)v.kind), desc,
                  value_kind_name((value_kind)e->kind));
@@ -626,8 +649,9 @@ static void do_declare(lang *L, bool local, srcloc at) {
   }
   if (!expect_raw(L, '=', "'=' after the identifier")) return;
   value v;
+  int frame = L->src.n_frames;
   if (!lang_parse_nested(L, START_DECL, &v, NULL)) return;
-  if (!value_is_numeric(&v) && raw_peek(L, 0) == ';') top(L)->pos++;
+  skip_optional_semicolon(L, &v, frame);
   if (v.kind == VAL_NONE) return;
   if (local)
     sym_local(s, v, nat);
@@ -668,7 +692,9 @@ static void do_message(lang *L, int kind, srcloc at) {
   const char *text = v.u.str->s;
   switch (kind) {
   case D_DEBUG:
-    fputs(text, L->opt->debug_out ? L->opt->debug_out : stderr);
+    /* after an error, values may be stand-ins: printing them would mislead */
+    if (diag_error_count() == 0)
+      fputs(text, L->opt->debug_out ? L->opt->debug_out : stderr);
     break;
   case D_WARNING: diag_warning(at, "%s", text); break;
   default:
@@ -753,11 +779,16 @@ static void do_fopen(lang *L, srcloc at) {
   sym_declare(s, v, nat);
 }
 
+/* #fclose HANDLE: POV-Ray says nothing when HANDLE is not an open file
+ * (#read closes a file at its end, and scenes close it again). */
 static void do_fclose(lang *L, srcloc at) {
   (void)at;
+  sym_id s;
   srcloc nat;
-  vfile *f = file_of(L, "#fclose", &nat);
-  if (f) close_file(L, f, ident_at(nat));
+  if (!expect_ident(L, "#fclose", &s, &nat)) return;
+  binding *b = sym_lookup(s);
+  if (b && b->val.kind == VAL_FILE && b->val.u.file->fp)
+    close_file(L, b->val.u.file, s);
 }
 
 /* Stores a value read into NAME: a new name becomes global; an existing
@@ -867,8 +898,9 @@ static void do_write(lang *L, srcloc at) {
     return;
   }
   if (!expect_raw(L, ',', "',' after the file in #write")) return;
-  int binary = 0;
   for (;;) {
+    /* a word type applies up to the next comma */
+    int binary = 0;
     if (binary_kind(raw_peek(L, 0))) {
       srcloc bat;
       binary = raw_next(L, &bat);
@@ -876,7 +908,9 @@ static void do_write(lang *L, srcloc at) {
     value v;
     int term;
     if (!lang_parse_nested(L, START_ARG, &v, &term)) return;
-    if (binary && v.kind == VAL_FLOAT)
+    if (diag_error_count() > 0) {
+      /* after an error, values may be stand-ins: the file is left alone */
+    } else if (binary && v.kind == VAL_FLOAT)
       write_binary(f->fp, binary, v.u.v[0]);
     else if (binary && value_is_numeric(&v))
       for (int i = 0; i < v.dim; i++) write_binary(f->fp, binary, v.u.v[i]);
@@ -1283,7 +1317,10 @@ static int deliver_string(lang *L, srcfile *file, srcloc at, YYSTYPE *lval) {
   long len = lex_string(p, buf, &literal, &bad);
   if (len < 0) {
     srcloc bat = {at.file, at.off + (uint32_t)bad};
-    diag_warning(bat, "unknown escape sequence '\\%c' in a string", p[bad + 1]);
+    diag_error(bat,
+               "unknown escape sequence '\\%c' in a string (write \\\\ for a "
+               "backslash)",
+               p[bad + 1]);
     len = (long)strlen(buf);
   }
   lval->val = value_string(L, buf, (size_t)len);
@@ -1328,19 +1365,150 @@ static int deliver_element(lang *L, sym_id name, const varray *a, srcloc at,
   return id_token((value_kind)v->kind);
 }
 
-int source_next(lang *L, void *lvalp, srcloc *loc) {
-  YYSTYPE *lval = lvalp;
-  source *s = &L->src;
-  if (L->pending_token) {
-    int t = L->pending_token;
-    L->pending_token = 0;
-    *loc = s->last;
-    return t;
+static bool is_directive(int kind) {
+  return kind >= D_BREAK && kind <= D_WRITE;
+}
+
+_Static_assert(sizeof(YYSTYPE) <= sizeof((lang *)0)->pending_lval,
+               "a pushed-back token's value fits");
+
+void source_push_back(lang *L, int token, const void *lvalp, srcloc loc) {
+  L->pending_token = token;
+  L->pending_has_value = true;
+  memcpy(L->pending_lval, lvalp, sizeof(YYSTYPE));
+  L->pending_loc = loc;
+}
+
+/* Tokens after which '<' compares instead of opening a vector. */
+bool source_ends_operand(int k) {
+  switch (k) {
+  case NUMBER:
+  case STRING:
+  case IDENT:
+  case ')':
+  case ']':
+  case '>':
+  case NUM_ID:
+  case STRING_ID:
+  case ARRAY_ID:
+  case FUNCTION_ID:
+  case FNPARAM_ID:
+  case UNDEFINED_ELEM:
+  case K_X:
+  case K_Y:
+  case K_Z:
+  case K_T:
+  case K_U:
+  case K_V:
+  case K_PI:
+  case K_TRUE:
+  case K_FALSE:
+  case K_YES:
+  case K_NO:
+  case K_ON:
+  case K_OFF:
+  case K_RED:
+  case K_GREEN:
+  case K_BLUE:
+  case K_FILTER:
+  case K_TRANSMIT:
+  case K_GRAY:
+  case K_VERSION:
+  case K_CLOCK:
+  case K_CLOCK_DELTA:
+  case K_CLOCK_ON:
+  case K_INITIAL_CLOCK:
+  case K_FINAL_CLOCK:
+  case K_INITIAL_FRAME:
+  case K_FINAL_FRAME:
+  case K_FRAME_NUMBER:
+  case K_IMAGE_WIDTH:
+  case K_IMAGE_HEIGHT:
+  case K_NOW: return true;
+  default: return false;
   }
+}
+
+int source_unclosed(lang *L, srcloc *at) {
+  if (L->src.n_frames == 0) return 0;
+  frame *f = top(L);
+  uint32_t end = f->pos;
+  /* the token the parser rejected, when it came from this frame */
+  if (end > 0 && f->file->id == L->last_loc.file &&
+      f->file->pos[end - 1] == L->last_loc.off)
+    end--;
+  uint32_t start = end;
+  while (start > 0) {
+    int k = tok_kind(f->file->kind[start - 1]);
+    if (k == ';' || k == '{' || k == '}' || is_directive(k)) break;
+    start--;
+  }
+  enum { DEPTH = 64 };
+  uint32_t open[DEPTH];
+  int n = 0;
+  bool operand = false;
+  for (uint32_t i = start; i < end; i++) {
+    int k = tok_kind(f->file->kind[i]);
+    bool was_operand = operand;
+    operand = source_ends_operand(k);
+    if (k == '(' || (k == '<' && !was_operand)) {
+      if (n == DEPTH) return 0;
+      open[n++] = i;
+    } else if (k == ')') {
+      while (n > 0 && tok_kind(f->file->kind[open[n - 1]]) != '(') n--;
+      if (n > 0) n--;
+    } else if (k == '>') {
+      /* the end of a vector, or else a comparison */
+      bool closes = n > 0 && tok_kind(f->file->kind[open[n - 1]]) == '<';
+      if (closes) n--;
+      operand = closes;
+    }
+  }
+  if (n == 0) return 0;
+  *at = loc_of(f, open[n - 1]);
+  return tok_kind(f->file->kind[open[n - 1]]);
+}
+
+static int next_token(lang *L, YYSTYPE *lval, srcloc *loc);
+
+int source_next(lang *L, void *lvalp, srcloc *loc) {
+  L->cur_tok_sym = SYM_NONE;
+  int t = next_token(L, lvalp, loc);
+  L->prev_tok = L->last_tok;
+  L->prev_loc = L->last_loc;
+  L->prev_tok_sym = L->last_tok_sym;
+  L->last_tok = t;
+  L->last_loc = *loc;
+  L->last_tok_sym = L->cur_tok_sym;
+  return t;
+}
+
+static int next_token(lang *L, YYSTYPE *lval, srcloc *loc) {
+  source *s = &L->src;
   source_settle(L);
   for (;;) {
+    /* a directive run just now may have given a token back */
+    if (L->pending_token) {
+      int t = L->pending_token;
+      L->pending_token = 0;
+      *loc = s->last;
+      if (L->pending_has_value) {
+        memcpy(lval, L->pending_lval, sizeof(YYSTYPE));
+        *loc = L->pending_loc;
+        L->pending_has_value = false;
+      }
+      return t;
+    }
     if (L->aborted || diag_too_many() || s->n_frames == 0) return 0;
     frame *f = top(L);
+    const nested_parse *np = &L->parses[L->nesting];
+    if (np->start == START_FLOAT && np->frame == s->n_frames - 1 &&
+        (f->pos >= f->end || is_directive(tok_kind(f->file->kind[f->pos])))) {
+      /* #version's value ends before a directive or the end of its file
+         even without ';' */
+      *loc = loc_of(f, f->pos < f->end ? f->pos : f->end);
+      return END;
+    }
     if (f->pos >= f->end) {
       s->last = loc_of(f, f->end);
       pop_frame(L);
@@ -1350,8 +1518,13 @@ int source_next(lang *L, void *lvalp, srcloc *loc) {
     uint32_t word = f->file->kind[i];
     int kind = tok_kind(word);
     *loc = loc_of(f, i);
+    if (L->undefined_kw_file == f->file && L->undefined_kw_pos == i) {
+      L->undefined_kw_file = NULL;
+      s->last = *loc;
+      return UNDEFINED_ELEM;
+    }
     s->last = *loc;
-    if (kind >= D_BREAK && kind <= D_WRITE) {
+    if (is_directive(kind)) {
       directive(L, kind, *loc);
       continue;
     }
@@ -1359,6 +1532,15 @@ int source_next(lang *L, void *lvalp, srcloc *loc) {
     track_function_braces(L, kind);
     switch (kind) {
     case K_FUNCTION: begin_function(L, *loc); return kind;
+    case K_DEFINED: {
+      int k = raw_peek(L, 1);
+      if (raw_peek(L, 0) == '(' && k >= FIRST_KEYWORD_TOKEN &&
+          k <= LAST_KEYWORD_TOKEN && raw_peek(L, 2) == ')') {
+        L->undefined_kw_file = f->file;
+        L->undefined_kw_pos = f->pos + 1;
+      }
+      return kind;
+    }
     case K_SUM:
     case K_PROD:
       if (L->n_fns) bind_loop_variable(L);
@@ -1386,6 +1568,7 @@ int source_next(lang *L, void *lvalp, srcloc *loc) {
       uint32_t a = tok_aux(word);
       sym_id sym = a ? a - 1 : ident_at(*loc);
       L->last_ident = sym;
+      L->cur_tok_sym = sym;
       binding *b = sym_lookup(sym);
       if (!b) {
         lval->sym = sym;

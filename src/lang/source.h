@@ -77,6 +77,16 @@ void source_free(struct lang *L);
 void source_push_file(struct lang *L, srcfile *f, srcloc from, bool scoped);
 /* Next token for the parser; 0 at the end of the input. */
 int source_next(struct lang *L, void *lval, srcloc *loc);
+/* Gives a token back: the next source_next() returns it, with its value
+ * (a YYSTYPE) and place.  For a parse that ends on a token it read ahead
+ * but does not own (#version 3.7 with no ';'). */
+void source_push_back(struct lang *L, int token, const void *lval, srcloc loc);
+/* For syntax errors: the innermost '(' or vector '<' that the statement
+ * being read (in the current frame, up to the token just rejected)
+ * leaves open, with its place; 0 when there is none. */
+int source_unclosed(struct lang *L, srcloc *at);
+/* Whether a token can end an operand (a number, an identifier, ')'...). */
+bool source_ends_operand(int token);
 /* Where the token source is now (for messages about the next token). */
 srcloc source_here(struct lang *L);
 /* Ends the function bodies whose last '}' has been read (their parameter

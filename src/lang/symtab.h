@@ -22,6 +22,7 @@
 #include "lang/value.h"
 
 typedef uint32_t sym_id;
+#define SYM_NONE ((sym_id)UINT32_MAX)
 
 typedef struct binding binding;
 struct binding {

@@ -106,6 +106,11 @@ static inline int value_to_int(double d) {
   long l = value_to_long(d);
   return l > 2147483647L ? 2147483647 : l < -2147483647L ? -2147483647 : (int)l;
 }
+/* Whether b may join an array whose elements are like a: POV-Ray's arrays
+ * hold one kind of value (vectors of one size). */
+static inline bool value_same_kind(const value *a, const value *b) {
+  return a->kind == b->kind && (a->kind != VAL_VECTOR || a->dim == b->dim);
+}
 static inline bool value_is_numeric(const value *v) {
   return v->kind == VAL_FLOAT || v->kind == VAL_VECTOR || v->kind == VAL_COLOUR;
 }
