@@ -101,7 +101,7 @@ tests_unit_test_image_LDADD = $(UNIT_LDADD)
 # output) and the regression scenes (tests/scenes/*.pov, each compared with
 # POV-Ray's render in tests/ref/) are run by one TAP script per folder,
 # which reports every case on its own line; a new case is a new file.
-TESTS = $(UNIT_TESTS) tests/lang.tap tests/scenes.tap tests/cli.tap
+TESTS = $(UNIT_TESTS) tests/lang.tap tests/scenes.tap tests/cli.tap tests/includes.tap
 TEST_EXTENSIONS = .tap
 TAP_LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 TAP_LOG_COMPILER = $(SHELL)
@@ -114,6 +114,7 @@ AM_TESTS_ENVIRONMENT = \
 	SCRY_TEST_OUT SCRY_SRCDIR SCRY_INCLUDE_DIR;
 
 EXTRA_DIST += tests/lang.tap tests/scenes.tap tests/cli.tap tests/regen-refs tests/lang-vs-povray \
+	tests/includes.tap tests/includes.expected \
 	tests/lang tests/scenes tests/ref bench README.md .clang-format
 
 # an in-tree build leaves test logs beside the cases

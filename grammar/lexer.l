@@ -1,7 +1,8 @@
 /* The scene-language lexer: turns one file's text into its token arrays
  * (srcfile.kind, srcfile.pos).  It runs once per file.  Keywords are
  * recognised here through the parser's own token table, so the list of
- * keywords exists only once, in parser.y. */
+ * keywords exists only once, in parser.y.  A string may run over several
+ * lines, as in POV-Ray. */
 %option reentrant noyywrap nounput noinput never-interactive 8bit
 %option prefix="lexer_" extra-type="struct lex_state *"
 %option nodefault warn
@@ -75,9 +76,9 @@ ID      [A-Za-z_][A-Za-z0-9_]*
 {DIGIT}+("."{DIGIT}*)?{EXP}? |
 "."{DIGIT}+{EXP}?    { number(yyextra, yytext, OFF()); }
 
-\"([^"\\\n]|\\.)*\"  { emit(yyextra, STRING, OFF()); }
-\"([^"\\\n]|\\.)*    { lex_error(yyextra, OFF(),
-                                 "string not closed before the end of the line"); }
+\"([^"\\]|\\(.|\n))*\"  { emit(yyextra, STRING, OFF()); }
+\"([^"\\]|\\(.|\n))*\\?  { lex_error(yyextra, OFF(),
+                                 "this string is not closed (the file ends first)"); }
 
 {ID}                 { word(yyextra, yytext, yyleng, OFF()); }
 "#"[ \t]*{ID}        { directive(yyextra, yytext, yyleng, OFF()); }

@@ -743,6 +743,9 @@ interior_item:
 | K_FADE_DISTANCE expr        { $$ = ast_new(L, K_FADE_DISTANCE, @1, 1, V1($2), L1(@2)); }
 | K_FADE_POWER expr           { $$ = ast_new(L, K_FADE_POWER, @1, 1, V1($2), L1(@2)); }
 | K_FADE_COLOR colour         { $$ = ast_new(L, K_FADE_COLOR, @1, 1, V1($2), L1(@2)); }
+| K_DISPERSION expr           { $$ = ast_new(L, K_DISPERSION, @1, 1, V1($2), L1(@2)); }
+| K_DISPERSION_SAMPLES expr   { $$ = ast_new(L, K_DISPERSION_SAMPLES, @1, 1, V1($2), L1(@2)); }
+| K_CAUSTICS expr             { $$ = ast_new(L, K_CAUSTICS, @1, 1, V1($2), L1(@2)); }
 ;
 
 /* ---- Camera and global settings -------------------------------------- */

@@ -349,6 +349,20 @@ value eval_texture_value(lang *L, ast *node) {
   return v;
 }
 
+/* A feature that scry reads but does not simulate yet: said once per
+ * scene, where an object first uses it, so that the picture's difference
+ * from POV-Ray's is never silent. */
+static void not_rendered(lang *L, srcloc at, bool used, const char *feature) {
+  if (!used) return;
+  for (int i = 0; i < L->n_not_rendered; i++)
+    if (strcmp(L->not_rendered[i], feature) == 0) return;
+  if (L->n_not_rendered < LANG_MAX_NOT_RENDERED)
+    L->not_rendered[L->n_not_rendered++] = feature;
+  diag_warning(at,
+               "scry does not render %s yet: this object is drawn without it",
+               feature);
+}
+
 static const interior *eval_interior(lang *L, ast *node, const interior *base) {
   interior *in =
       arena_dup(&L->ast_mem, base ? base : &interior_default, sizeof *in);
@@ -359,6 +373,13 @@ static const interior *eval_interior(lang *L, ast *node, const interior *base) {
     case K_FADE_DISTANCE: in->fade_distance = item_float(L, it); break;
     case K_FADE_POWER: in->fade_power = item_float(L, it); break;
     case K_FADE_COLOR: in->fade_colour = colour_rgb(L, it, "fade_color"); break;
+    case K_DISPERSION: in->dispersion = item_float(L, it); break;
+    case K_DISPERSION_SAMPLES: {
+      double n = item_float(L, it);
+      in->dispersion_samples = n < 2 ? 2 : value_to_int(n);
+      break;
+    }
+    case K_CAUSTICS: in->caustics = item_float(L, it); break;
     default: misplaced(it, "an interior"); break;
     }
   }
@@ -670,8 +691,11 @@ static object *eval_object(lang *L, ast *node) {
       eval_object_mod(L, o, it);
   }
   o->tex = keep_texture(L, o->tex);
-  if (o->interior)
+  if (o->interior) {
     o->interior = (interior *)intern(L, o->interior, sizeof *o->interior);
+    not_rendered(L, node->loc, o->interior->dispersion != 1, "dispersion");
+    not_rendered(L, node->loc, o->interior->caustics != 0, "caustics");
+  }
   return o;
 }
 

@@ -48,6 +48,7 @@ typedef struct lang_options {
 #define LANG_MAX_NESTED_PARSES 2000
 #define LANG_MAX_INCLUDE_DEPTH 200
 #define LANG_MAX_MACRO_DEPTH   10000
+#define LANG_MAX_NOT_RENDERED  32
 
 /* A parse in progress: the whole scene (index 0) or a nested one. */
 typedef struct nested_parse {
@@ -117,6 +118,9 @@ typedef struct lang {
   fn_ctx fns[LANG_MAX_FN_NESTING];
   int n_fns;
   /* the symbol of the last identifier delivered (for trace()'s normal) */
+  /* features read but not simulated, each reported once (eval.c) */
+  const char *not_rendered[LANG_MAX_NOT_RENDERED];
+  int n_not_rendered;
   sym_id last_ident;
   /* the last two tokens delivered to the parser, for its messages; an
      identifier's name is kept with it */

@@ -642,7 +642,26 @@ static void do_declare(lang *L, bool local, srcloc at) {
   sym_id s;
   srcloc nat;
   const char *name = local ? "#local" : "#declare";
+  const char *deprecated = NULL;
+  bool once = false;
+  if (raw_peek(L, 0) == K_DEPRECATED) {
+    top(L)->pos++;
+    if (raw_peek(L, 0) == K_ONCE) {
+      top(L)->pos++;
+      once = true;
+    }
+    value msg;
+    if (!lang_parse_nested(L, START_STRING, &msg, NULL)) return;
+    deprecated = msg.u.str->s;
+  }
   if (!expect_ident(L, name, &s, &nat)) return;
+  binding *old = sym_lookup(s);
+  if (old && old->deprecated &&
+      !(old->deprecated_once && old->deprecated_shown)) {
+    /* POV-Ray: declaring it again is a use, and it stays deprecated */
+    diag_warning(nat, "%s", old->deprecated);
+    old->deprecated_shown = true;
+  }
   if (raw_peek(L, 0) == '[') {
     declare_element(L, s, nat);
     return;
@@ -657,6 +676,12 @@ static void do_declare(lang *L, bool local, srcloc at) {
     sym_local(s, v, nat);
   else
     sym_declare(s, v, nat);
+  if (deprecated) {
+    binding *b = sym_lookup(s);
+    b->deprecated = deprecated;
+    b->deprecated_once = once;
+    b->deprecated_shown = false;
+  }
 }
 
 /* #default { texture | pigment | finish } */
@@ -1573,6 +1598,10 @@ static int next_token(lang *L, YYSTYPE *lval, srcloc *loc) {
       if (!b) {
         lval->sym = sym;
         return IDENT;
+      }
+      if (b->deprecated && !(b->deprecated_once && b->deprecated_shown)) {
+        diag_warning(*loc, "%s", b->deprecated);
+        b->deprecated_shown = true;
       }
       if (b->val.kind == VAL_MACRO && raw_peek(L, 0) == '(') {
         call_macro(L, b->val.u.macro, *loc);

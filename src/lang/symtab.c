@@ -114,6 +114,7 @@ static binding *new_binding(sym_id s, value v, srcloc at, uint32_t level) {
   else
     b = xmalloc(sizeof *b);
   b->val = v;
+  b->deprecated = NULL;
   b->sym = s;
   b->level = level;
   b->ref = NULL;

@@ -33,6 +33,10 @@ struct binding {
   sym_id sym;
   uint32_t level;
   bool dead; /* removed by #undef */
+  /* #declare deprecated [once] "message" NAME = ...: the message shown
+     where NAME is used (only the first time with once) */
+  bool deprecated_once, deprecated_shown;
+  const char *deprecated;
   srcloc loc;
 };
 

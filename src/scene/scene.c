@@ -25,8 +25,13 @@ const finish finish_default = {
 
 const pigment pigment_default = {PIGMENT_SOLID, {0, 0, 0, 0, 0}};
 
-const interior interior_default = {
-    .ior = 1, .fade_distance = 0, .fade_power = 0, .fade_colour = {0, 0, 0}};
+const interior interior_default = {.ior = 1,
+                                   .fade_distance = 0,
+                                   .fade_power = 0,
+                                   .fade_colour = {0, 0, 0},
+                                   .dispersion = 1,
+                                   .dispersion_samples = 7,
+                                   .caustics = 0};
 
 void camera_default(camera *c) {
   c->kind = CAMERA_PERSPECTIVE;

@@ -157,20 +157,21 @@ static void lexical_errors(void **state) {
 
 static void stray_characters(void **state) {
   (void)state;
+  /* a string may span lines: the unclosed one runs to the end of the file */
   srcfile *f =
-      srcfile_from_string("bad.pov", "box { 0, 1 } @ \"open\n#frobnicate");
+      srcfile_from_string("bad.pov", "box { 0, 1 } @\n#frobnicate \"open\nx");
   assert_false(f->lexed_ok);
-  assert_string_equal(
-      messages(),
-      "bad.pov:1:14: error: stray character '@'\n"
-      " box { 0, 1 } @ \"open\n"
-      "              ^\n"
-      "bad.pov:1:16: error: string not closed before the end of the line\n"
-      " box { 0, 1 } @ \"open\n"
-      "                ^\n"
-      "bad.pov:2:1: error: unknown directive '#frobnicate'\n"
-      " #frobnicate\n"
-      " ^\n");
+  assert_string_equal(messages(),
+                      "bad.pov:1:14: error: stray character '@'\n"
+                      " box { 0, 1 } @\n"
+                      "              ^\n"
+                      "bad.pov:2:1: error: unknown directive '#frobnicate'\n"
+                      " #frobnicate \"open\n"
+                      " ^\n"
+                      "bad.pov:2:13: error: this string is not closed (the "
+                      "file ends first)\n"
+                      " #frobnicate \"open\n"
+                      "             ^\n");
 }
 
 int main(void) {
