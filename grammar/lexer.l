@@ -39,6 +39,7 @@ struct lex_state {
   int n_errors;
   uint32_t error_off[LEX_MAX_ERRORS];
   char error_msg[LEX_MAX_ERRORS][96];
+  bool error_is_warning[LEX_MAX_ERRORS];
 };
 
 #define OFF() ((uint32_t)(yytext - yyextra->base))
@@ -46,6 +47,8 @@ struct lex_state {
 static void emit(struct lex_state *s, int kind, uint32_t off);
 static void number(struct lex_state *s, const char *text, uint32_t off);
 static void lex_error(struct lex_state *s, uint32_t off, const char *msg);
+static void lex_message(struct lex_state *s, uint32_t off, const char *msg,
+                        bool warning);
 static void word(struct lex_state *s, const char *text, size_t len,
                  uint32_t off);
 static void directive(struct lex_state *s, const char *text, size_t len,
@@ -81,8 +84,8 @@ ID      [A-Za-z_][A-Za-z0-9_]*
                                  "this string is not closed (the file ends first)"); }
 
 {ID}                 { word(yyextra, yytext, yyleng, OFF()); }
-"#"[ \t]*{ID}        { directive(yyextra, yytext, yyleng, OFF()); }
-"#"                  { lex_error(yyextra, OFF(), "'#' must be followed by a directive name"); }
+"#"[ \t\r\n\f\v]*{ID} { directive(yyextra, yytext, yyleng, OFF()); }
+"#"                  { lex_message(yyextra, OFF(), "a '#' with no directive name after it is ignored", true); }
 
 "<="                 { emit(yyextra, LE, OFF()); }
 ">="                 { emit(yyextra, GE, OFF()); }
@@ -134,12 +137,18 @@ static void number(struct lex_state *s, const char *text, uint32_t off) {
   emit_packed(s, NUMBER, aux, off);
 }
 
-static void lex_error(struct lex_state *s, uint32_t off, const char *msg) {
-  s->ok = false;
+static void lex_message(struct lex_state *s, uint32_t off, const char *msg,
+                        bool warning) {
+  if (!warning) s->ok = false;
   if (s->n_errors == LEX_MAX_ERRORS) return;
+  s->error_is_warning[s->n_errors] = warning;
   s->error_off[s->n_errors] = off;
   snprintf(s->error_msg[s->n_errors], sizeof s->error_msg[0], "%s", msg);
   s->n_errors++;
+}
+
+static void lex_error(struct lex_state *s, uint32_t off, const char *msg) {
+  lex_message(s, off, msg, false);
 }
 
 static void word(struct lex_state *s, const char *text, size_t len,
@@ -156,7 +165,9 @@ static void word(struct lex_state *s, const char *text, size_t len,
 static void directive(struct lex_state *s, const char *text, size_t len,
                       uint32_t off) {
   const char *name = text + 1;
-  while (*name == ' ' || *name == '\t') name++;
+  while (*name == ' ' || *name == '\t' || *name == '\r' || *name == '\n' ||
+         *name == '\f' || *name == '\v')
+    name++;
   size_t n = len - (size_t)(name - text);
   int kw = lex_directive(name, n);
   if (kw) {
@@ -205,8 +216,13 @@ bool lex_file(srcfile *f) {
   lexer__delete_buffer(buf, scanner);
   lexer_lex_destroy(scanner);
   emit(&st, 0, f->len);
-  for (int i = 0; i < st.n_errors; i++)
-    diag_error(((srcloc){f->id, st.error_off[i]}), "%s", st.error_msg[i]);
+  for (int i = 0; i < st.n_errors; i++) {
+    srcloc at = {f->id, st.error_off[i]};
+    if (st.error_is_warning[i])
+      diag_warning(at, "%s", st.error_msg[i]);
+    else
+      diag_error(at, "%s", st.error_msg[i]);
+  }
   if (st.cap > f->n_tok) {
     f->kind = realloc(f->kind, f->n_tok * sizeof *f->kind);
     f->pos = realloc(f->pos, f->n_tok * sizeof *f->pos);

@@ -381,9 +381,20 @@ start:
 | START_INDEX expr ']'        { L->result = $2; YYACCEPT; }
 | START_RANGE '(' expr ',' expr ')'
     { L->result = expr_pack(L, @3, 2, V2($3, $5)); YYACCEPT; }
-| START_DEFAULT '{' texture '}'  { eval_default(L, $3); YYACCEPT; }
-| START_DEFAULT '{' pigment '}'  { eval_default(L, $3); YYACCEPT; }
-| START_DEFAULT '{' finish '}'   { eval_default(L, $3); YYACCEPT; }
+| START_DEFAULT '{' default_items '}'  { YYACCEPT; }
+;
+
+/* #default { texture | pigment | finish ... }, each in turn; also written
+ * default { } without '#', as POV-Ray still reads it */
+default_items:
+  default_item
+| default_items default_item
+;
+
+default_item:
+  texture                     { eval_default(L, $1); }
+| pigment                     { eval_default(L, $1); }
+| finish                      { eval_default(L, $1); }
 ;
 
 /* #declare NAME = value: numbers, vectors and colours end with `;`; a
@@ -431,8 +442,10 @@ array_dims:
 | array_dims '[' expr ']'     { $$ = ast_list_add($1, ast_new(L, AST_VALUE, @3, 1, V1($3), L1(@3))); }
 ;
 
+/* POV-Ray allows a comma after the last item */
 array_init:
   '{' init_list '}'           { $$ = ast_list_one(ast_block(L, AST_LIST, @1, 0, NULL, NULL, $2)); }
+| '{' init_list ',' '}'       { $$ = ast_list_one(ast_block(L, AST_LIST, @1, 0, NULL, NULL, $2)); }
 ;
 
 init_list:
@@ -465,6 +478,7 @@ scene_item:
     { eval_statement(L, ast_block(L, K_GLOBAL_SETTINGS, @1, 0, NULL, NULL, $3)); }
 | K_BACKGROUND '{' colour '}'
     { eval_statement(L, ast_block(L, K_BACKGROUND, @1, 1, V1($3), L1(@3), ast_list_empty())); }
+| K_DEFAULT '{' default_items '}'
 ;
 
 /* ---- Objects --------------------------------------------------------- */

@@ -393,7 +393,7 @@ static const builtin builtins[] = {
     {K_VCROSS, "vv"},       {K_VNORMALIZE, "v"},   {K_VROTATE, "vv"},
     {K_BITWISE_AND, "ff*"}, {K_BITWISE_OR, "ff*"}, {K_BITWISE_XOR, "ff*"},
     {K_FILE_EXISTS, "s"},   {K_SEED, "f"},         {K_RAND, "f"},
-    {K_CONCAT, "ss*"},      {K_STR, "fff"},        {K_CHR, "f"},
+    {K_CONCAT, "s*"},      {K_STR, "fff"},        {K_CHR, "f"},
     {K_SUBSTR, "sff"},      {K_STRUPR, "s"},       {K_STRLWR, "s"},
     {K_VSTR, "fvsff"},      {K_DATETIME, "f?s"},
 };
