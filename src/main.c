@@ -165,6 +165,8 @@ int main(int argc, char **argv) {
   memset(&lo, 0, sizeof lo);
   lo.include_paths = (const char **)o.lib_paths;
   lo.n_include_paths = o.n_lib_paths;
+  lo.io_paths = (const char **)o.io_paths;
+  lo.n_io_paths = o.n_io_paths;
   lo.install_include_dir = include_dir();
   lo.declare_names = (const char **)o.declare_names;
   lo.declare_values = o.declare_values;

@@ -29,6 +29,8 @@ void options_free(options *o) {
   free(o->output);
   for (int i = 0; i < o->n_lib_paths; i++) free(o->lib_paths[i]);
   free(o->lib_paths);
+  for (int i = 0; i < o->n_io_paths; i++) free(o->io_paths[i]);
+  free(o->io_paths);
   for (int i = 0; i < o->n_declares; i++) free(o->declare_names[i]);
   free(o->declare_names);
   free(o->declare_values);
@@ -106,20 +108,24 @@ static bool parse_bool(const char *s) {
          !strcasecmp(s, "on") || !strcmp(s, "1");
 }
 
-static void add_lib_path(options *o, const char *p) {
+/* Adds a folder to a list (without a trailing '/', once). */
+static void add_path(char ***list, int *n_list, const char *p) {
   size_t n = strlen(p);
   while (n > 1 && p[n - 1] == '/') n--;
   char *path = xmalloc(n + 1);
   memcpy(path, p, n);
   path[n] = '\0';
-  for (int i = 0; i < o->n_lib_paths; i++)
-    if (!strcmp(o->lib_paths[i], path)) {
+  for (int i = 0; i < *n_list; i++)
+    if (!strcmp((*list)[i], path)) {
       free(path);
       return;
     }
-  o->lib_paths = xrealloc(o->lib_paths,
-                          (size_t)(o->n_lib_paths + 1) * sizeof *o->lib_paths);
-  o->lib_paths[o->n_lib_paths++] = path;
+  *list = xrealloc(*list, (size_t)(*n_list + 1) * sizeof **list);
+  (*list)[(*n_list)++] = path;
+}
+
+static void add_lib_path(options *o, const char *p) {
+  add_path(&o->lib_paths, &o->n_lib_paths, p);
 }
 
 /* Declare=NAME=FLOAT */
@@ -423,7 +429,7 @@ static int long_option(options *o, int argc, char **argv, int i) {
   size_t n = eq ? (size_t)(eq - arg) : strlen(arg);
   static const char *const with_value[] = {
       "output",  "width",    "height", "include-path",
-      "threads", "max-loop", "declare"};
+      "threads", "max-loop", "declare",  "io-path"};
   bool needs = false;
   for (size_t k = 0; k < sizeof with_value / sizeof *with_value; k++)
     if (strlen(with_value[k]) == n && !strncmp(arg, with_value[k], n))
@@ -454,6 +460,8 @@ static int long_option(options *o, int argc, char **argv, int i) {
     ok = parse_int(NULL, "--height", value, 1, &o->height);
   else if (IS("include-path"))
     add_lib_path(o, value);
+  else if (IS("io-path"))
+    add_path(&o->io_paths, &o->n_io_paths, value);
   else if (IS("threads"))
     ok = parse_int(NULL, "--threads", value, 1, &o->threads);
   else if (IS("declare"))
@@ -529,7 +537,7 @@ void options_usage(FILE *out) {
       "\n"
       "GNU options:\n"
       "  --output FILE          --width N      --height N\n"
-      "  --include-path DIR     --threads N    --declare N=V\n"
+      "  --include-path DIR     --threads N    --declare N=V\n"      "  --io-path DIR          let #fopen use files in DIR too (repeatable)\n"
       "  --quiet                no progress, no warnings\n"
       "  --stats                parse, build and render times; rays and tests\n"
       "  --parse-only           check the scene and exit\n"

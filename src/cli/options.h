@@ -22,6 +22,9 @@ typedef struct options {
   double jitter_amount;
   char **lib_paths;
   int n_lib_paths;
+  /* more folders #fopen may use (--io-path) */
+  char **io_paths;
+  int n_io_paths;
   char **declare_names;
   double *declare_values;
   int n_declares;
