@@ -340,6 +340,8 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
 %type <node> refl_item transform_item colour_item
 %type <list> object_mods csg_kids texture_items finish_items interior_items
 %type <list> light_items camera_items gs_items refl_items transform_items
+%type <list> fog_items sky_items irid_items
+%type <node> fog_item sky_item irid_item
 %type <list> colour_items texture_head pigment_head finish_head interior_head
 %type <list> camera_head transform_head pigment_items args arg_list
 %type <tok> num_fn str_fn const_kw member rel_op
@@ -479,6 +481,41 @@ scene_item:
 | K_BACKGROUND '{' colour '}'
     { eval_statement(L, ast_block(L, K_BACKGROUND, @1, 1, V1($3), L1(@3), ast_list_empty())); }
 | K_DEFAULT '{' default_items '}'
+| K_FOG '{' fog_items '}'
+    { eval_statement(L, ast_block(L, K_FOG, @1, 0, NULL, NULL, $3)); }
+| K_SKY_SPHERE '{' sky_items '}'
+    { eval_statement(L, ast_block(L, K_SKY_SPHERE, @1, 0, NULL, NULL, $3)); }
+;
+
+fog_items:
+  %empty                      { $$ = ast_list_empty(); }
+| fog_items fog_item          { $$ = ast_list_add($1, $2); }
+;
+
+fog_item:
+  K_FOG_TYPE expr             { $$ = ast_new(L, K_FOG_TYPE, @1, 1, V1($2), L1(@2)); }
+| K_DISTANCE expr             { $$ = ast_new(L, K_DISTANCE, @1, 1, V1($2), L1(@2)); }
+| kw_colour                   { $$ = ast_new(L, K_COLOR, @1, 1, V1($1), L1(@1)); }
+| K_FOG_OFFSET expr           { $$ = ast_new(L, K_FOG_OFFSET, @1, 1, V1($2), L1(@2)); }
+| K_FOG_ALT expr              { $$ = ast_new(L, K_FOG_ALT, @1, 1, V1($2), L1(@2)); }
+| K_UP expr                   { $$ = ast_new(L, K_UP, @1, 1, V1($2), L1(@2)); }
+| K_TURBULENCE expr           { $$ = ast_new(L, K_TURBULENCE, @1, 1, V1($2), L1(@2)); }
+| K_TURB_DEPTH expr           { $$ = ast_new(L, K_TURB_DEPTH, @1, 1, V1($2), L1(@2)); }
+| K_OMEGA expr                { $$ = ast_new(L, K_OMEGA, @1, 1, V1($2), L1(@2)); }
+| K_LAMBDA expr               { $$ = ast_new(L, K_LAMBDA, @1, 1, V1($2), L1(@2)); }
+| K_OCTAVES expr              { $$ = ast_new(L, K_OCTAVES, @1, 1, V1($2), L1(@2)); }
+| transformation
+;
+
+sky_items:
+  %empty                      { $$ = ast_list_empty(); }
+| sky_items sky_item          { $$ = ast_list_add($1, $2); }
+;
+
+sky_item:
+  pigment
+| K_EMISSION colour           { $$ = ast_new(L, K_EMISSION, @1, 1, V1($2), L1(@2)); }
+| transformation
 ;
 
 /* ---- Objects --------------------------------------------------------- */
@@ -538,6 +575,7 @@ csg:
 %type <tok> csg_kw;
 csg_kw:
   K_UNION { $$ = K_UNION; } | K_MERGE { $$ = K_MERGE; }
+| K_LIGHT_GROUP { $$ = K_LIGHT_GROUP; }
 | K_INTERSECTION { $$ = K_INTERSECTION; } | K_DIFFERENCE { $$ = K_DIFFERENCE; }
 ;
 
@@ -563,6 +601,28 @@ light_items:
 
 light_item:
   K_SHADOWLESS                { $$ = ast_new(L, K_SHADOWLESS, @1, 0, NULL, NULL); }
+| K_SPOTLIGHT                 { $$ = ast_new(L, K_SPOTLIGHT, @1, 0, NULL, NULL); }
+| K_CYLINDER                  { $$ = ast_new(L, K_CYLINDER, @1, 0, NULL, NULL); }
+| K_PARALLEL                  { $$ = ast_new(L, K_PARALLEL, @1, 0, NULL, NULL); }
+| K_POINT_AT expr             { $$ = ast_new(L, K_POINT_AT, @1, 1, V1($2), L1(@2)); }
+| K_RADIUS expr               { $$ = ast_new(L, K_RADIUS, @1, 1, V1($2), L1(@2)); }
+| K_FALLOFF expr              { $$ = ast_new(L, K_FALLOFF, @1, 1, V1($2), L1(@2)); }
+| K_TIGHTNESS expr            { $$ = ast_new(L, K_TIGHTNESS, @1, 1, V1($2), L1(@2)); }
+| K_AREA_LIGHT expr opt_comma expr opt_comma expr opt_comma expr
+    { $$ = ast_new(L, K_AREA_LIGHT, @1, 4, (value[]){$2, $4, $6, $8},
+                   (srcloc[]){@2, @4, @6, @8}); }
+| K_ADAPTIVE expr             { $$ = ast_new(L, K_ADAPTIVE, @1, 1, V1($2), L1(@2)); }
+| K_JITTER                    { $$ = ast_new(L, K_JITTER, @1, 0, NULL, NULL); }
+| K_CIRCULAR                  { $$ = ast_new(L, K_CIRCULAR, @1, 0, NULL, NULL); }
+| K_ORIENT                    { $$ = ast_new(L, K_ORIENT, @1, 0, NULL, NULL); }
+| K_AREA_ILLUMINATION opt_num { $$ = ast_new(L, K_AREA_ILLUMINATION, @1, 1, V1($2), L1(@1)); }
+| K_MEDIA_INTERACTION opt_num { $$ = ast_new(L, K_MEDIA_INTERACTION, @1, 1, V1($2), L1(@1)); }
+| K_MEDIA_ATTENUATION opt_num { $$ = ast_new(L, K_MEDIA_ATTENUATION, @1, 1, V1($2), L1(@1)); }
+/* the object, then its own modifiers; it stands at the light's place */
+| K_LOOKS_LIKE '{' object object_mods '}'
+    { $$ = ast_block(L, K_LOOKS_LIKE, @1, 0, NULL, NULL, ast_list_join(ast_list_one($3), $4)); }
+| K_PROJECTED_THROUGH '{' object object_mods '}'
+    { $$ = ast_block(L, K_PROJECTED_THROUGH, @1, 0, NULL, NULL, ast_list_join(ast_list_one($3), $4)); }
 | K_FADE_DISTANCE expr        { $$ = ast_new(L, K_FADE_DISTANCE, @1, 1, V1($2), L1(@2)); }
 | K_FADE_POWER expr           { $$ = ast_new(L, K_FADE_POWER, @1, 1, V1($2), L1(@2)); }
 | kw_colour                   { $$ = ast_new(L, K_COLOR, @1, 1, V1($1), L1(@1)); }
@@ -581,6 +641,7 @@ object_mod:
 | finish
 | interior
 | K_NO_SHADOW                 { $$ = ast_new(L, K_NO_SHADOW, @1, 0, NULL, NULL); }
+| K_GLOBAL_LIGHTS opt_num     { $$ = ast_new(L, K_GLOBAL_LIGHTS, @1, 1, V1($2), L1(@1)); }
 | K_OPEN                      { $$ = ast_new(L, K_OPEN, @1, 0, NULL, NULL); }
 | K_INVERSE                   { $$ = ast_new(L, K_INVERSE, @1, 0, NULL, NULL); }
 | K_NO_IMAGE opt_num          { $$ = ast_new(L, K_NO_IMAGE, @1, 1, V1($2), L1(@1)); }
@@ -710,6 +771,18 @@ finish_item:
   K_AMBIENT colour            { $$ = ast_new(L, K_AMBIENT, @1, 1, V1($2), L1(@2)); }
 | K_EMISSION colour           { $$ = ast_new(L, K_EMISSION, @1, 1, V1($2), L1(@2)); }
 | K_DIFFUSE expr              { $$ = ast_new(L, K_DIFFUSE, @1, 1, V1($2), L1(@2)); }
+/* front, back */
+| K_DIFFUSE expr ',' expr     { $$ = ast_new(L, K_DIFFUSE, @1, 2, V2($2, $4), L2(@2, @4)); }
+/* albedo: scaled so that 1 sends back all the light that comes in */
+| K_DIFFUSE K_ALBEDO expr     { $$ = ast_new(L, K_ALBEDO, @1, 1, V1($3), L1(@3)); }
+| K_DIFFUSE K_ALBEDO expr ',' expr
+    { $$ = ast_new(L, K_ALBEDO, @1, 2, V2($3, $5), L2(@3, @5)); }
+/* phong albedo V, specular albedo V: a second value marks albedo */
+| K_PHONG K_ALBEDO expr       { $$ = ast_new(L, K_PHONG, @1, 2, V2($3, value_float(1)), L2(@3, @2)); }
+| K_SPECULAR K_ALBEDO expr    { $$ = ast_new(L, K_SPECULAR, @1, 2, V2($3, value_float(1)), L2(@3, @2)); }
+| K_CRAND expr                { $$ = ast_new(L, K_CRAND, @1, 1, V1($2), L1(@2)); }
+| K_IRID '{' expr irid_items '}'
+    { $$ = ast_block(L, K_IRID, @1, 1, V1($3), L1(@3), $4); }
 | K_BRILLIANCE expr           { $$ = ast_new(L, K_BRILLIANCE, @1, 1, V1($2), L1(@2)); }
 | K_PHONG expr                { $$ = ast_new(L, K_PHONG, @1, 1, V1($2), L1(@2)); }
 | K_PHONG_SIZE expr           { $$ = ast_new(L, K_PHONG_SIZE, @1, 1, V1($2), L1(@2)); }
@@ -723,6 +796,16 @@ finish_item:
     { $$ = ast_block(L, K_REFLECTION, @1, 2, V2($3, $5), L2(@3, @5), $6); }
 | K_REFLECTION_EXPONENT expr  { $$ = ast_new(L, K_REFLECTION_EXPONENT, @1, 1, V1($2), L1(@2)); }
 | K_CONSERVE_ENERGY opt_num   { $$ = ast_new(L, K_CONSERVE_ENERGY, @1, 1, V1($2), L1(@1)); }
+;
+
+irid_items:
+  %empty                      { $$ = ast_list_empty(); }
+| irid_items irid_item        { $$ = ast_list_add($1, $2); }
+;
+
+irid_item:
+  K_THICKNESS expr            { $$ = ast_new(L, K_THICKNESS, @1, 1, V1($2), L1(@2)); }
+| K_TURBULENCE expr           { $$ = ast_new(L, K_TURBULENCE, @1, 1, V1($2), L1(@2)); }
 ;
 
 refl_items:
@@ -789,6 +872,21 @@ camera_item:
 | K_RIGHT expr                { $$ = ast_new(L, K_RIGHT, @1, 1, V1($2), L1(@2)); }
 | K_SKY expr                  { $$ = ast_new(L, K_SKY, @1, 1, V1($2), L1(@2)); }
 | K_ANGLE expr                { $$ = ast_new(L, K_ANGLE, @1, 1, V1($2), L1(@2)); }
+/* spherical: horizontal, vertical */
+| K_ANGLE expr ',' expr       { $$ = ast_new(L, K_ANGLE, @1, 2, V2($2, $4), L2(@2, @4)); }
+| K_FISHEYE                   { $$ = ast_new(L, K_FISHEYE, @1, 0, NULL, NULL); }
+| K_ULTRA_WIDE_ANGLE          { $$ = ast_new(L, K_ULTRA_WIDE_ANGLE, @1, 0, NULL, NULL); }
+| K_OMNIMAX                   { $$ = ast_new(L, K_OMNIMAX, @1, 0, NULL, NULL); }
+| K_PANORAMIC                 { $$ = ast_new(L, K_PANORAMIC, @1, 0, NULL, NULL); }
+| K_SPHERICAL                 { $$ = ast_new(L, K_SPHERICAL, @1, 0, NULL, NULL); }
+| K_CYLINDER expr             { $$ = ast_new(L, K_CYLINDER, @1, 1, V1($2), L1(@2)); }
+| K_APERTURE expr             { $$ = ast_new(L, K_APERTURE, @1, 1, V1($2), L1(@2)); }
+| K_BLUR_SAMPLES expr         { $$ = ast_new(L, K_BLUR_SAMPLES, @1, 1, V1($2), L1(@2)); }
+| K_BLUR_SAMPLES expr ',' expr
+    { $$ = ast_new(L, K_BLUR_SAMPLES, @1, 2, V2($2, $4), L2(@2, @4)); }
+| K_FOCAL_POINT expr          { $$ = ast_new(L, K_FOCAL_POINT, @1, 1, V1($2), L1(@2)); }
+| K_CONFIDENCE expr           { $$ = ast_new(L, K_CONFIDENCE, @1, 1, V1($2), L1(@2)); }
+| K_VARIANCE expr             { $$ = ast_new(L, K_VARIANCE, @1, 1, V1($2), L1(@2)); }
 | transformation
 ;
 

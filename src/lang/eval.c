@@ -242,16 +242,45 @@ static void eval_reflection_block(lang *L, ast *node, finish *f) {
   if (f->refl_fresnel && node->n == 1) f->refl_min = rgb_grey(0);
 }
 
-static void eval_finish_item(lang *L, ast *it, finish *f) {
+/* Which intensities of a finish block were given with `albedo`. */
+typedef struct albedo_flags {
+  bool diffuse, phong, specular;
+} albedo_flags;
+
+static void eval_finish_item(lang *L, ast *it, finish *f, albedo_flags *alb) {
   switch (it->kind) {
   case AST_IDENT: *f = *it->v[0].u.fin; break;
   case K_AMBIENT: f->ambient = colour_rgb(L, it, "ambient"); break;
   case K_EMISSION: f->emission = colour_rgb(L, it, "emission"); break;
-  case K_DIFFUSE: f->diffuse = item_float(L, it); break;
+  case K_ALBEDO:
+  case K_DIFFUSE:
+    /* diffuse FRONT [, BACK]; without BACK the back is 0 again */
+    f->diffuse = item_float(L, it);
+    f->diffuse_back =
+        it->n > 1 ? expr_get_float(L, &it->v[1], it->vloc[1], "diffuse") : 0;
+    alb->diffuse = it->kind == K_ALBEDO;
+    break;
   case K_BRILLIANCE: f->brilliance = item_float(L, it); break;
-  case K_PHONG: f->phong = item_float(L, it); break;
+  case K_PHONG:
+    f->phong = item_float(L, it);
+    alb->phong = it->n > 1;
+    break;
   case K_PHONG_SIZE: f->phong_size = item_float(L, it); break;
-  case K_SPECULAR: f->specular = item_float(L, it); break;
+  case K_SPECULAR:
+    f->specular = item_float(L, it);
+    alb->specular = it->n > 1;
+    break;
+  case K_CRAND: f->crand = item_float(L, it); break;
+  case K_IRID:
+    f->irid = item_float(L, it);
+    for (ast *k = it->kids; k; k = k->next) {
+      if (k->kind == K_THICKNESS)
+        f->irid_thickness = item_float(L, k);
+      else if (k->kind == K_TURBULENCE)
+        f->irid_turbulence =
+            expr_get_vec3(L, &k->v[0], k->vloc[0], "turbulence").x;
+    }
+    break;
   case K_ROUGHNESS: {
     /* roughness 0 makes a highlight of zero size; POV-Ray warns */
     double r = item_float(L, it);
@@ -277,10 +306,28 @@ static void eval_finish_item(lang *L, ast *it, finish *f) {
   }
 }
 
+/* `albedo` rescales an intensity, with the finish's final brilliance,
+ * phong_size or roughness, so that 1 sends back all the light that comes
+ * in (POV-Ray's factors). */
+static void apply_albedo(finish *f, const albedo_flags *alb) {
+  if (alb->diffuse) {
+    f->diffuse *= (f->brilliance + 1) / 2;
+    f->diffuse_back *= (f->brilliance + 1) / 2;
+  }
+  if (alb->phong) f->phong *= (f->phong_size + 1) / 2;
+  if (alb->specular && f->roughness != 0) {
+    double e = 1 / f->roughness;
+    f->specular *= (e + 2) / (4 * (2 - pow(2, -e / 2)));
+  }
+}
+
 static const finish *eval_finish(lang *L, ast *node, const finish *base) {
   finish *f =
       arena_dup(&L->ast_mem, base ? base : L->default_finish, sizeof *f);
-  for (ast *it = node->kids; it; it = it->next) eval_finish_item(L, it, f);
+  albedo_flags alb = {false, false, false};
+  for (ast *it = node->kids; it; it = it->next)
+    eval_finish_item(L, it, f, &alb);
+  apply_albedo(f, &alb);
   return f;
 }
 
@@ -400,6 +447,7 @@ static bool is_object_node(const ast *n) {
   case K_PLANE:
   case K_BOX:
   case K_UNION:
+  case K_LIGHT_GROUP:
   case K_OBJECT:
   case K_LIGHT_SOURCE:
   case K_CYLINDER:
@@ -486,6 +534,18 @@ static void eval_object_mod(lang *L, object *o, ast *it) {
   misplaced(it, "an object");
 }
 
+static object *eval_object(lang *L, ast *node);
+static void eval_looks_like(lang *L, object *o, ast *it);
+
+/* Light modifiers, in order, as POV-Ray reads them: the keywords of a
+ * spotlight or cylinder light need that kind first. */
+static bool light_needs(const light *l, ast *it, bool parallel_ok) {
+  if (l->kind != LIGHT_POINT || (parallel_ok && l->parallel)) return true;
+  diag_error(it->loc, "%s needs spotlight or cylinder%s before it",
+             lex_keyword_name(it->kind), parallel_ok ? " (or parallel)" : "");
+  return false;
+}
+
 static void eval_light_item(lang *L, object *o, ast *it) {
   light *l = o->light;
   switch (it->kind) {
@@ -493,8 +553,112 @@ static void eval_light_item(lang *L, object *o, ast *it) {
   case K_FADE_DISTANCE: l->fade_distance = item_float(L, it); return;
   case K_FADE_POWER: l->fade_power = item_float(L, it); return;
   case K_COLOR: l->colour = colour_rgb(L, it, "a light's color"); return;
+  case K_SPOTLIGHT:
+    l->kind = LIGHT_SPOT;
+    l->radius = cos(30 * DEG);
+    l->falloff = cos(45 * DEG);
+    l->tightness = 0;
+    return;
+  case K_CYLINDER:
+    l->kind = LIGHT_CYLINDER;
+    l->radius = 0.75;
+    l->falloff = 1;
+    l->tightness = 0;
+    l->parallel = true;
+    return;
+  case K_PARALLEL: l->parallel = true; return;
+  case K_POINT_AT:
+    if (light_needs(l, it, true))
+      l->point_at = expr_get_vec3(L, &it->v[0], it->vloc[0], "point_at");
+    return;
+  case K_TIGHTNESS:
+    if (light_needs(l, it, false)) l->tightness = item_float(L, it);
+    return;
+  case K_RADIUS:
+  case K_FALLOFF:
+    if (light_needs(l, it, false)) {
+      /* a spotlight's angles are kept as cosines */
+      double v = item_float(L, it);
+      if (l->kind == LIGHT_SPOT) v = cos(v * DEG);
+      if (it->kind == K_RADIUS)
+        l->radius = v;
+      else
+        l->falloff = v;
+    }
+    return;
+  case K_AREA_LIGHT: {
+    l->area = true;
+    l->axis1 = expr_get_vec3(L, &it->v[0], it->vloc[0], "area_light");
+    l->axis2 = expr_get_vec3(L, &it->v[1], it->vloc[1], "area_light");
+    double n1 = expr_get_float(L, &it->v[2], it->vloc[2], "area_light");
+    double n2 = expr_get_float(L, &it->v[3], it->vloc[3], "area_light");
+    l->size1 = value_to_int(n1);
+    l->size2 = value_to_int(n2);
+    if (l->size1 < 1 || l->size2 < 1 || l->size1 > LIGHT_MAX_AREA_SIZE ||
+        l->size2 > LIGHT_MAX_AREA_SIZE)
+      diag_error(
+          it->vloc[l->size1 < 1 || l->size1 > LIGHT_MAX_AREA_SIZE ? 2 : 3],
+          "an area light has 1 to %d points along each axis",
+          LIGHT_MAX_AREA_SIZE);
+    return;
+  }
+  case K_ADAPTIVE: {
+    double a = item_float(L, it);
+    l->adaptive = a < 0 ? 0 : value_to_int(a);
+    return;
+  }
+  case K_JITTER: l->jitter = true; return;
+  case K_CIRCULAR:
+  case K_ORIENT:
+    if (!l->area)
+      diag_warning(it->loc, "%s only affects an area_light",
+                   lex_keyword_name(it->kind));
+    if (it->kind == K_CIRCULAR)
+      l->circular = true;
+    else
+      l->orient = true;
+    return;
+  case K_AREA_ILLUMINATION:
+    l->area_illumination = expr_truth(item_float(L, it));
+    return;
+  case K_MEDIA_INTERACTION:
+    l->media_interaction = expr_truth(item_float(L, it));
+    return;
+  case K_MEDIA_ATTENUATION:
+    l->media_attenuation = expr_truth(item_float(L, it));
+    return;
+  case K_LOOKS_LIKE: eval_looks_like(L, o, it); return;
+  case K_PROJECTED_THROUGH: {
+    object *p = eval_object(L, it->kids);
+    if (!p) return;
+    for (ast *m = it->kids->next; m; m = m->next) eval_object_mod(L, p, m);
+    l->projected_through = p;
+    return;
+  }
   }
   eval_object_mod(L, o, it);
+}
+
+/* looks_like { OBJECT MODS }: the light's child, placed at the light,
+ * casting no shadow; like POV-Ray, the light becomes a union holding it. */
+static void eval_looks_like(lang *L, object *o, ast *it) {
+  if (o->n_kids) {
+    diag_error(it->loc, "a light_source has one looks_like at most");
+    return;
+  }
+  object *shape = eval_object(L, it->kids);
+  if (!shape) return;
+  xform t;
+  xform_identity(&t);
+  xform_translate(&t, o->light->pos);
+  object_transform(L->mem, shape, &t);
+  for (ast *m = it->kids->next; m; m = m->next) eval_object_mod(L, shape, m);
+  shape->flags |= OBJ_NO_SHADOW;
+  o->kids = ARENA_ARRAY(L->mem, object *, 1);
+  o->kids[0] = shape;
+  o->n_kids = 1;
+  o->ops = &union_ops;
+  o->flags |= OBJ_NO_SHADOW;
 }
 
 static object *eval_light(lang *L, ast *node) {
@@ -504,10 +668,18 @@ static object *eval_light(lang *L, ast *node) {
   l->pos = expr_get_vec3(L, &node->v[0], node->vloc[0], "the light's position");
   l->colour = rgbft_rgb(
       expr_get_colour(L, &node->v[1], node->vloc[1], "the light's color"));
+  l->point_at = v3(0, 0, 1);
+  l->axis1 = v3(0, 0, 1);
+  l->axis2 = v3(0, 1, 0);
+  l->adaptive = LIGHT_ADAPTIVE_DEFAULT;
+  l->media_interaction = true;
   l->loc = node->loc;
   o->light = l;
   o->loc = node->loc;
   for (ast *it = node->kids; it; it = it->next) eval_light_item(L, o, it);
+  if (l->circular && l->area && (l->size1 <= 1 || l->size2 <= 1))
+    diag_error(node->loc, "a circular area light needs more than 1 point "
+                          "along each axis");
   return o;
 }
 
@@ -603,8 +775,53 @@ static object *eval_shape(lang *L, ast *node) {
 /* union | merge | intersection | difference { OBJECTS... MODIFIERS... }:
  * children come first (the grammar guarantees it).  A difference is an
  * intersection with every child after the first inverted, as in POV-Ray. */
+/* Gives every object under o the lights of a light group: the group's
+ * own (its direct children), plus those of groups it is inside. */
+static void give_group(lang *L, object *o, const light_group *g) {
+  if (o->light) return;
+  const light_group *have = o->more ? o->more->group : NULL;
+  const light_group *mine = g;
+  if (have) {
+    /* an inner group keeps its own lights and global_lights setting and
+       gains the outer group's lights */
+    light_group *m = ARENA_NEW(L->mem, light_group);
+    m->n_lights = have->n_lights + g->n_lights;
+    m->lights = ARENA_ARRAY(L->mem, light *, m->n_lights);
+    memcpy(m->lights, have->lights, have->n_lights * sizeof *m->lights);
+    memcpy(m->lights + have->n_lights, g->lights,
+           g->n_lights * sizeof *m->lights);
+    m->global_lights = have->global_lights;
+    mine = m;
+  }
+  object_more_of(L->mem, o)->group = mine;
+  for (uint32_t i = 0; i < o->n_kids; i++) give_group(L, o->kids[i], g);
+}
+
+/* light_group { OBJECTS LIGHTS [global_lights] }: a union whose lights
+ * light only its own objects (POV-Ray's Promote_Local_Lights). */
+static void promote_group_lights(lang *L, object *o, bool global_lights) {
+  light_group *g = ARENA_NEW(L->mem, light_group);
+  g->global_lights = global_lights;
+  for (uint32_t i = 0; i < o->n_kids; i++)
+    if (o->kids[i]->light) g->n_lights++;
+  if (!g->n_lights) {
+    diag_warning(o->loc, "this light_group has no light_source");
+    return;
+  }
+  g->lights = ARENA_ARRAY(L->mem, light *, g->n_lights);
+  g->n_lights = 0;
+  for (uint32_t i = 0; i < o->n_kids; i++) {
+    light *l = o->kids[i]->light;
+    if (!l) continue;
+    l->group = g;
+    g->lights[g->n_lights++] = l;
+  }
+  for (uint32_t i = 0; i < o->n_kids; i++) give_group(L, o->kids[i], g);
+}
+
 static object *eval_csg(lang *L, ast *node, ast **mods) {
-  const shape_ops *ops = node->kind == K_UNION   ? &union_ops
+  const shape_ops *ops = node->kind == K_UNION || node->kind == K_LIGHT_GROUP
+                             ? &union_ops
                          : node->kind == K_MERGE ? &merge_ops
                                                  : &intersection_ops;
   object *o = csg_new(L->mem, ops);
@@ -615,7 +832,7 @@ static object *eval_csg(lang *L, ast *node, ast **mods) {
     if (node->kind == K_DIFFERENCE && o->n_kids > 0) k->flags ^= OBJ_INVERSE;
     csg_add(L->mem, o, k);
   }
-  if (o->n_kids == 0 && node->kind != K_UNION)
+  if (o->n_kids == 0 && node->kind != K_UNION && node->kind != K_LIGHT_GROUP)
     diag_warning(node->loc, "%s with no objects is empty",
                  lex_keyword_name(node->kind));
   *mods = it;
@@ -646,7 +863,7 @@ static void eval_clip_or_bound(lang *L, object *o, ast *it) {
       if (ob && ob->ops) list[n++] = ob;
     }
   }
-  if (!o->more) o->more = ARENA_NEW(L->mem, object_more);
+  object_more_of(L->mem, o);
   if (clip) {
     o->more->clip = list;
     o->more->n_clip = n;
@@ -671,6 +888,7 @@ static object *eval_object(lang *L, ast *node) {
   case K_UNION:
   case K_MERGE:
   case K_INTERSECTION:
+  case K_LIGHT_GROUP:
   case K_DIFFERENCE: o = eval_csg(L, node, &mods); break;
   case K_OBJECT:
     if (node->n == 1) {
@@ -684,12 +902,16 @@ static object *eval_object(lang *L, ast *node) {
   }
   if (!o) return NULL;
   if (node->kind != K_OBJECT) o->loc = node->loc;
+  bool global_lights = false;
   for (ast *it = mods; it; it = it->next) {
-    if (o->light)
+    if (it->kind == K_GLOBAL_LIGHTS && node->kind == K_LIGHT_GROUP)
+      global_lights = expr_truth(item_float(L, it));
+    else if (o->light)
       eval_light_item(L, o, it);
     else
       eval_object_mod(L, o, it);
   }
+  if (node->kind == K_LIGHT_GROUP) promote_group_lights(L, o, global_lights);
   o->tex = keep_texture(L, o->tex);
   if (o->interior) {
     o->interior = (interior *)intern(L, o->interior, sizeof *o->interior);

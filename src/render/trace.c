@@ -2,7 +2,12 @@
 
 #include <math.h>
 
+#include <stdlib.h>
+#include <string.h>
+
+#include "render/lighting.h"
 #include "render/stats.h"
+#include "util/arena.h"
 
 /* Tolerances, all POV-Ray 3.7's values (POVRAY-PARITY.md, tracing):
  * MIN_ISECT_DEPTH  a hit closer than this to the ray origin is the surface
@@ -98,18 +103,34 @@ static const interior *interior_of(const object *o) {
 
 static rgb interior_fade(const interior *in, rgb c, double d);
 
-/* The light that reaches p from a light in direction dir (unit) at
- * distance dist.  Objects in between block it; transparent ones filter it
- * at each surface, without bending it, and a fading interior dims it by
- * the length of the path through it.  The shadow ray starts in the
- * interiors st of the ray that reached p. */
-static rgb shadow_filter(const tracer *t, vec3 p, vec3 dir, double dist,
-                         const inside_stack *st) {
-  rgb light = rgb_grey(1);
+/* A light is no light below this (POV-Ray's EPSILON on each channel). */
+static bool is_dark(rgb c) {
+  return fabs(c.r) < NO_LIGHT && fabs(c.g) < NO_LIGHT && fabs(c.b) < NO_LIGHT;
+}
+
+/* What a shadow ray from p toward a light (dir unit, the light dist away)
+ * lets through of the light's colour lc.  Objects in between block it;
+ * transparent ones filter it at each surface, without bending it, and a
+ * fading interior dims it by the length of the path through it.  The
+ * shadow ray starts in the interiors st of the ray that reached p.  With
+ * projected_through, only light that passes that object comes, and only
+ * what lies between p and it casts shadows. */
+static rgb shadow_filter(const tracer *t, const light *l, vec3 p, vec3 dir,
+                         double dist, rgb lc, const inside_stack *st) {
   ray r = {p, dir};
+  double tmax = dist - SHADOW_TOLERANCE;
+  if (l->projected_through) {
+    hit h;
+    if (!object_intersect(l->projected_through, &r, MIN_ISECT_DEPTH,
+                          MAX_DISTANCE, &h) ||
+        h.t > dist)
+      return rgb_grey(0);
+    if (l->shadowless) return lc;
+    tmax = h.t;
+  }
   inside_stack in = *st;
   double entered[TRACE_MAX_INSIDE] = {0};
-  double tmin = SHADOW_TOLERANCE, tmax = dist - SHADOW_TOLERANCE;
+  double tmin = SHADOW_TOLERANCE;
   while (tmin < tmax) {
     hit h;
     stats_ray(RAY_SHADOW);
@@ -118,24 +139,119 @@ static rgb shadow_filter(const tracer *t, vec3 p, vec3 dir, double dist,
     const object *o = h.obj;
     if (o->flags & OBJ_NO_SHADOW) continue;
     vec3 q = v3_madd(p, dir, h.t);
-    light = rgb_mul(light, surface_filter(texture_of(o), q));
-    if (rgb_max(light) <= 0) return rgb_grey(0);
+    lc = rgb_mul(lc, surface_filter(texture_of(o), q));
+    if (is_dark(lc)) return rgb_grey(0);
     int at = stack_find(&in, interior_key(o));
     if (at >= 0) {
-      light = interior_fade(in.in[at], light, h.t - entered[at]);
+      lc = interior_fade(in.in[at], lc, h.t - entered[at]);
       for (int i = at; i + 1 < in.n; i++) entered[i] = entered[i + 1];
       stack_remove(&in, at);
     } else if (stack_push(&in, interior_key(o), interior_of(o))) {
       entered[in.n - 1] = h.t;
     }
   }
-  return light;
+  return lc;
 }
 
-/* Light fading (POVRAY-PARITY.md, lighting). */
-static double light_fade(const light *l, double d) {
-  if (l->fade_power <= 0 || l->fade_distance == 0) return 1;
-  return 2 / (1 + pow(d / l->fade_distance, l->fade_power));
+/* POV-Ray's colour distance for area lights: |dR| + |dG| + |dB|. */
+static double colour_distance(rgb a, rgb b) {
+  return fabs(a.r - b.r) + fabs(a.g - b.g) + fabs(a.b - b.b);
+}
+
+/* Corners of a region of an area light differing by more than this get
+ * the region split (POV-Ray's value). */
+#define AREA_SPLIT 0.1
+
+/* An area light seen from one point: the light let through at each point
+ * of its grid, each computed once. */
+typedef struct area_shadow {
+  const tracer *t;
+  const light *l;
+  vec3 p, axis1, axis2;
+  rgb lc;
+  const inside_stack *st;
+  rgb *grid;
+  uint8_t *known;
+} area_shadow;
+
+/* A deterministic stand-in for POV-Ray's random jitter of the points of
+ * an area light: a hash of the point and the grid position, in
+ * [-0.5, 0.5). */
+static double area_jitter(vec3 p, int u, int v, int which) {
+  uint64_t h = 1469598103934665603ULL;
+  double c[3] = {p.x, p.y, p.z};
+  for (int i = 0; i < 3; i++) {
+    uint64_t bits;
+    memcpy(&bits, &c[i], sizeof bits);
+    h = (h ^ bits) * 1099511628211ULL;
+  }
+  h = (h ^ (uint64_t)(u * 7919 + v * 104729 + which)) * 1099511628211ULL;
+  h ^= h >> 29;
+  return (double)(h >> 11) / 9007199254740992.0 - 0.5;
+}
+
+static rgb area_point(area_shadow *a, int u, int v) {
+  size_t at = (size_t)u * (size_t)a->l->size2 + (size_t)v;
+  if (a->known[at]) return a->grid[at];
+  double ju = u, jv = v;
+  if (a->l->jitter) {
+    ju += area_jitter(a->p, u, v, 0);
+    jv += area_jitter(a->p, u, v, 1);
+  }
+  vec3 off = light_area_offset(a->l, ju, jv, a->axis1, a->axis2);
+  vec3 dir;
+  double depth;
+  light_ray(a->l, a->p, off, &dir, &depth);
+  rgb c = shadow_filter(a->t, a->l, a->p, dir, depth, a->lc, a->st);
+  a->grid[at] = c;
+  a->known[at] = 1;
+  return c;
+}
+
+/* The light of the region [u1, u2] x [v1, v2] of the grid: the average
+ * of its corners, or of its four quarters when the corners differ or the
+ * adaptive level asks for more (POV-Ray's recursion, weights and all). */
+static rgb area_region(area_shadow *a, int u1, int v1, int u2, int v2,
+                       int level) {
+  rgb c[4] = {area_point(a, u1, v1), area_point(a, u2, v1),
+              area_point(a, u1, v2), area_point(a, u2, v2)};
+  if ((u2 - u1 > 1 || v2 - v1 > 1) &&
+      (level < a->l->adaptive || colour_distance(c[0], c[1]) > AREA_SPLIT ||
+       colour_distance(c[1], c[3]) > AREA_SPLIT ||
+       colour_distance(c[3], c[2]) > AREA_SPLIT ||
+       colour_distance(c[2], c[0]) > AREA_SPLIT)) {
+    int ul = (int)floor((u1 + u2) / 2.0), uh = (int)ceil((u1 + u2) / 2.0);
+    int vl = (int)floor((v1 + v2) / 2.0), vh = (int)ceil((v1 + v2) / 2.0);
+    c[0] = area_region(a, u1, v1, ul, vl, level + 1);
+    c[1] = area_region(a, uh, v1, u2, vl, level + 1);
+    c[2] = area_region(a, u1, vh, ul, v2, level + 1);
+    c[3] = area_region(a, uh, vh, u2, v2, level + 1);
+  }
+  return rgb_scale(rgb_add(rgb_add(c[0], c[1]), rgb_add(c[2], c[3])), 0.25);
+}
+
+/* Area light grids up to this many points live on the stack. */
+#define AREA_STACK_POINTS 1089 /* 33 x 33 */
+
+/* The light of an area light reaching p (lc: its colour there, already
+ * dimmed by its cone and fading; dir: toward its centre). */
+static rgb area_shadow_filter(const tracer *t, const light *l, vec3 p, vec3 dir,
+                              rgb lc, const inside_stack *st) {
+  size_t n = (size_t)l->size1 * (size_t)l->size2;
+  rgb grid_here[AREA_STACK_POINTS];
+  uint8_t known_here[AREA_STACK_POINTS];
+  bool big = n > AREA_STACK_POINTS;
+  rgb *grid = big ? xmalloc(n * sizeof *grid) : grid_here;
+  uint8_t *known = big ? xmalloc(n) : known_here;
+  memset(known, 0, n);
+  area_shadow a = {t, l, p, l->axis1, l->axis2, lc, st, grid, known};
+  if (l->orient) light_oriented_axes(l, dir, &a.axis1, &a.axis2);
+  rgb c = area_region(&a, 0, 0, l->size1 - 1, l->size2 - 1, 0);
+  if (big) {
+    free(grid);
+    free(known);
+  }
+  return c;
 }
 
 /* Highlight colour of a metallic finish: the light tinted by the pigment,
@@ -156,38 +272,33 @@ typedef struct surface {
   bool double_illuminate;
 } surface;
 
-/* Diffuse and highlights of one layer from all lights. */
-static rgb direct_light(const tracer *t, const surface *sf, const finish *f,
-                        rgb colour, double opacity, const inside_stack *st) {
+/* A deterministic stand-in for POV-Ray's random crand graininess. */
+static double crand_at(vec3 p) {
+  return area_jitter(p, 31, 17, 5) + 0.5;
+}
+
+/* Diffuse, highlights and iridescence of one layer from light lc
+ * arriving along ldir. */
+static rgb light_contribution(const tracer *t, const surface *sf,
+                              const finish *f, rgb colour, double opacity,
+                              const light *l, vec3 ldir, rgb lc, bool back) {
   rgb sum = rgb_grey(0);
-  for (uint32_t i = 0; i < t->w->n_lights; i++) {
-    const light *l = t->w->lights[i];
-    vec3 to = v3_sub(l->pos, sf->p);
-    double dist = v3_len(to);
-    if (dist <= 0) continue;
-    vec3 ldir = v3_scale(to, 1 / dist);
-    double n_dot_l = v3_dot(sf->n, ldir);
-    /* double_illuminate: the far side is lit as if it faced the light */
-    if (n_dot_l < 0 && sf->double_illuminate) n_dot_l = -n_dot_l;
-    if (n_dot_l < NO_LIGHT) continue;
-    rgb lc = rgb_scale(l->colour, light_fade(l, dist));
-    if (!l->shadowless) {
-      lc = rgb_mul(lc, shadow_filter(t, sf->p, ldir, dist, st));
-      /* negative light is light too: skip only what is black */
-      if (fabs(lc.r) < NO_LIGHT && fabs(lc.g) < NO_LIGHT &&
-          fabs(lc.b) < NO_LIGHT)
-        continue;
-    }
-    if (f->diffuse != 0) {
-      double k = f->brilliance == 1 ? n_dot_l : pow(n_dot_l, f->brilliance);
-      sum = rgb_add(sum,
-                    rgb_scale(rgb_mul(lc, colour), f->diffuse * k * opacity));
-    }
-    if (l->shadowless) continue; /* shadowless lights make no highlights */
+  double n_dot_l = v3_dot(sf->n, ldir);
+  double diffuse = back ? f->diffuse_back : f->diffuse;
+  if (diffuse > 0) {
+    double c = fabs(n_dot_l);
+    double k = f->brilliance == 1 ? c : pow(c, f->brilliance);
+    k *= diffuse * opacity;
+    if (f->crand > 0) k -= crand_at(sf->p) * f->crand;
+    sum = rgb_add(sum, rgb_scale(rgb_mul(lc, colour), k));
+  }
+  /* shadowless lights and the far side make no highlights */
+  if (!l->shadowless && !back) {
     if (f->phong > 0) {
       vec3 refl = v3_madd(sf->in, sf->n, -2 * v3_dot(sf->in, sf->n));
       double c = v3_dot(refl, ldir);
-      if (c > 0) {
+      /* POV-Ray drops the faintest edge of large Phong exponents */
+      if (c > 0 && (f->phong_size < 60 || c > 0.0008)) {
         rgb hc = metallic_tint(lc, colour, f->metallic, n_dot_l);
         sum = rgb_add(sum, rgb_scale(hc, f->phong * pow(c, f->phong_size)));
       }
@@ -203,6 +314,96 @@ static rgb direct_light(const tracer *t, const surface *sf, const finish *f,
       }
     }
   }
+  if (f->irid > 0) {
+    /* a thin film: the phase difference of the light and view paths,
+       against each colour's (POV-Ray's "guessed") wavelength */
+    double phase = 2 * M_PI * f->irid_thickness *
+                   (fabs(v3_dot(sf->n, ldir)) + fabs(v3_dot(sf->n, sf->in)));
+    rgb wl = t->s->irid_wavelength;
+    sum = rgb_mul(sum, rgb_make(1 + f->irid * cos(phase / wl.r),
+                                1 + f->irid * cos(phase / wl.g),
+                                1 + f->irid * cos(phase / wl.b)));
+  }
+  return sum;
+}
+
+/* area_illumination: the light of every point of the area light, each
+ * with its own direction, cone and fading (shadows as computed for the
+ * whole light). */
+static rgb full_area_light(const tracer *t, const surface *sf, const finish *f,
+                           rgb colour, double opacity, const light *l, vec3 dir,
+                           rgb shadowed) {
+  vec3 a1 = l->axis1, a2 = l->axis2;
+  if (l->orient) light_oriented_axes(l, dir, &a1, &a2);
+  rgb each = rgb_scale(shadowed, 1.0 / (l->size1 * l->size2));
+  rgb sum = rgb_grey(0);
+  for (int v = 0; v < l->size2; v++) {
+    for (int u = 0; u < l->size1; u++) {
+      double ju = u, jv = v;
+      if (l->jitter) {
+        ju += area_jitter(sf->p, u, v, 0);
+        jv += area_jitter(sf->p, u, v, 1);
+      }
+      vec3 ldir;
+      double depth;
+      light_ray(l, sf->p, light_area_offset(l, ju, jv, a1, a2), &ldir, &depth);
+      rgb lc = rgb_scale(each, light_attenuation(l, sf->p, ldir, depth));
+      bool back = false;
+      if (!sf->double_illuminate && v3_dot(sf->n, ldir) < NO_LIGHT) {
+        if (f->diffuse_back == 0) continue;
+        back = true;
+      }
+      sum = rgb_add(sum, light_contribution(t, sf, f, colour, opacity, l, ldir,
+                                            lc, back));
+    }
+  }
+  return sum;
+}
+
+/* One light's share of a layer's diffuse and highlights. */
+static rgb one_light(const tracer *t, const surface *sf, const finish *f,
+                     rgb colour, double opacity, const light *l,
+                     const inside_stack *st) {
+  vec3 ldir;
+  double depth;
+  light_ray(l, sf->p, v3(0, 0, 0), &ldir, &depth);
+  rgb lc = l->colour;
+  /* area_illumination dims each point of the light by itself, later */
+  if (!(l->area && l->area_illumination))
+    lc = rgb_scale(lc, light_attenuation(l, sf->p, ldir, depth));
+  if (is_dark(lc)) return rgb_grey(0); /* outside a spotlight's cone */
+  bool back = false;
+  if (!sf->double_illuminate && !l->area_illumination &&
+      v3_dot(sf->n, ldir) < NO_LIGHT) {
+    if (f->diffuse_back == 0) return rgb_grey(0);
+    back = true;
+  }
+  if (!l->shadowless || l->projected_through) {
+    lc = l->area ? area_shadow_filter(t, l, sf->p, ldir, lc, st)
+                 : shadow_filter(t, l, sf->p, ldir, depth, lc, st);
+    if (is_dark(lc)) return rgb_grey(0);
+  }
+  if (l->area && l->area_illumination)
+    return full_area_light(t, sf, f, colour, opacity, l, ldir, lc);
+  return light_contribution(t, sf, f, colour, opacity, l, ldir, lc, back);
+}
+
+/* Diffuse and highlights of one layer from all the lights that light the
+ * object: the scene's, unless it is in a light_group without
+ * global_lights, and its group's. */
+static rgb direct_light(const tracer *t, const surface *sf, const object *o,
+                        const finish *f, rgb colour, double opacity,
+                        const inside_stack *st) {
+  rgb sum = rgb_grey(0);
+  const light_group *g = o->more ? o->more->group : NULL;
+  if (!g || g->global_lights)
+    for (uint32_t i = 0; i < t->w->n_lights; i++)
+      sum = rgb_add(sum,
+                    one_light(t, sf, f, colour, opacity, t->w->lights[i], st));
+  if (g)
+    for (uint32_t i = 0; i < g->n_lights; i++)
+      sum =
+          rgb_add(sum, one_light(t, sf, f, colour, opacity, g->lights[i], st));
   return sum;
 }
 
@@ -338,7 +539,7 @@ static rgb shade(const tracer *t, const ray *r, const hit *h, int level,
     rgb layer = rgb_mul(
         col, rgb_add(rgb_mul(f->ambient, s->ambient_light), f->emission));
     layer = rgb_scale(layer, opacity);
-    layer = rgb_add(layer, direct_light(t, &sf, f, col, opacity, st));
+    layer = rgb_add(layer, direct_light(t, &sf, o, f, col, opacity, st));
     result = rgb_add(result, rgb_mul(layer, filter));
     rgb rho = reflectivity(f, cos_i, cr.n_to / cr.n_from);
     if (f->refl_metallic > 0)

@@ -40,6 +40,16 @@ void camera_default(camera *c) {
   c->up = v3(0, 1, 0);
   c->right = v3(1.33, 0, 0);
   c->sky = v3(0, 1, 0);
+  c->look_at = v3(0, 0, 1);
+  c->angle = 90;
+  c->h_angle = 360;
+  c->v_angle = 180;
+  c->aperture = 0;
+  c->focal_distance = -1; /* the direction's length, when not given */
+  c->confidence = 0.9;
+  c->variance = 1.0 / 10000.0;
+  c->blur_samples = 0;
+  c->blur_samples_min = 0;
 }
 
 void scene_init(scene *s) {
@@ -48,6 +58,8 @@ void scene_init(scene *s) {
   s->max_trace_level = SCENE_MAX_TRACE_LEVEL;
   s->adc_bailout = SCENE_ADC_BAILOUT;
   s->ambient_light = rgb_grey(1);
+  /* POV-Ray's defaults: its "guessed" wavelengths, not the physical ones */
+  s->irid_wavelength = rgb_make(0.25, 0.18, 0.14);
 }
 
 void scene_free(scene *s) {
@@ -68,8 +80,19 @@ static void add_light(scene *s, light *l) {
 
 /* POV-Ray gives a CSG's texture and interior to the children that have
  * none of their own, once the top-level object is complete. */
+/* A light's aim, once it is in place. */
+static void light_finish(light *l) {
+  vec3 d = v3_sub(l->point_at, l->pos);
+  double len = v3_len(d);
+  l->dir = len > 1e-10 ? v3_scale(d, 1 / len) : d;
+}
+
 static void push_down(scene *s, object *o) {
-  if (o->light) add_light(s, o->light);
+  if (o->light) {
+    light_finish(o->light);
+    /* a light_group's lights light only that group */
+    if (!o->light->group) add_light(s, o->light);
+  }
   for (uint32_t i = 0; i < o->n_kids; i++) {
     object *k = o->kids[i];
     if (!k->tex) k->tex = o->tex;

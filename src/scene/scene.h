@@ -33,8 +33,12 @@ typedef struct finish {
   rgb emission; /* default 0 */
   double diffuse, brilliance;
   double phong, phong_size;
+  double diffuse_back;        /* the far side's diffuse (experimental) */
   double specular, roughness; /* roughness is the inverse exponent */
-  double metallic;            /* highlight tint by the pigment, 0..1 */
+  double crand;               /* random graininess of diffuse light */
+  /* iridescence: amount, film thickness, turbulence of the thickness */
+  double irid, irid_thickness, irid_turbulence;
+  double metallic; /* highlight tint by the pigment, 0..1 */
   /* reflection: min at normal incidence, max at grazing, as POV-Ray's
    * reflection { min, max } block; the old form sets both */
   rgb refl_min, refl_max;
@@ -66,16 +70,50 @@ typedef struct interior {
 
 /* ---- Lights ---------------------------------------------------------- */
 
-typedef enum light_kind { LIGHT_POINT } light_kind;
+typedef enum light_kind { LIGHT_POINT, LIGHT_SPOT, LIGHT_CYLINDER } light_kind;
 
+struct object;
+struct light_group;
+
+/* A light source, as POV-Ray defines it (reference 3.4.4.1). */
 typedef struct light {
   light_kind kind;
   vec3 pos;
+  vec3 point_at; /* spotlight, cylinder and parallel lights aim here */
+  vec3 dir;      /* unit vector from pos to point_at (light_prepare) */
   rgb colour;
-  bool shadowless;
+  bool shadowless; /* no shadows, no highlights */
+  bool parallel;   /* rays along dir, from the plane through pos */
+  /* spotlight: the cosines of the radius and falloff angles; cylinder:
+     the radius and falloff distances from the axis; both: tightness */
+  double radius, falloff, tightness;
   double fade_distance, fade_power;
+  /* area light: size1 x size2 points spread over axis1 x axis2 */
+  bool area, jitter, circular, orient, area_illumination;
+  vec3 axis1, axis2;
+  int size1, size2;
+  int adaptive; /* subdivision levels always made before adapting */
+  bool media_interaction, media_attenuation; /* accepted: no media yet */
+  /* projected_through: only light that passes this object counts */
+  struct object *projected_through;
+  /* the light_group it belongs to; NULL for a light of the whole scene */
+  const struct light_group *group;
   srcloc loc;
 } light;
+
+/* A light_group: its lights light only its objects; with global_lights
+ * the scene's lights light them too. */
+typedef struct light_group {
+  light **lights;
+  uint32_t n_lights;
+  bool global_lights;
+} light_group;
+
+/* POV-Ray's defaults for a light (reference 3.4.4.1) */
+#define LIGHT_ADAPTIVE_DEFAULT 100 /* that is, every point of the grid */
+/* points along one axis of an area light, at most (a typo should not
+   cost a whole render) */
+#define LIGHT_MAX_AREA_SIZE 1024
 
 /* ---- Objects ---------------------------------------------------------- */
 
@@ -106,6 +144,8 @@ typedef struct object_more {
    * children have the flag below) */
   bbox *kid_box;
   uint8_t *kid_unbounded;
+  /* the light_group the object is in, if any */
+  const light_group *group;
 } object_more;
 
 struct object {
@@ -125,6 +165,12 @@ struct object {
   srcloc loc;
 };
 
+/* The object's rarely used part, made on first use. */
+static inline object_more *object_more_of(arena *a, object *o) {
+  if (!o->more) o->more = ARENA_NEW(a, object_more);
+  return o->more;
+}
+
 static inline uint32_t object_n_clip(const object *o) {
   return o->more ? o->more->n_clip : 0;
 }
@@ -136,14 +182,51 @@ static inline uint32_t object_n_bound(const object *o) {
 
 typedef enum camera_kind {
   CAMERA_PERSPECTIVE,
-  CAMERA_ORTHOGRAPHIC
+  CAMERA_ORTHOGRAPHIC,
+  CAMERA_FISHEYE,
+  CAMERA_ULTRA_WIDE_ANGLE,
+  CAMERA_OMNIMAX,
+  CAMERA_PANORAMIC,
+  CAMERA_CYLINDER_1, /* cylinder 1 to 4, in order */
+  CAMERA_CYLINDER_2,
+  CAMERA_CYLINDER_3,
+  CAMERA_CYLINDER_4,
+  CAMERA_SPHERICAL
 } camera_kind;
 
 typedef struct camera {
   camera_kind kind;
   vec3 location, direction, up, right;
-  vec3 sky; /* kept for a later look_at on a copy of this camera */
+  vec3 sky;     /* kept for a later look_at on a copy of this camera */
+  vec3 look_at; /* the last look_at (POV-Ray keeps it for orthographic) */
+  double angle; /* degrees; used by the non-perspective kinds */
+  double h_angle, v_angle; /* spherical */
+  /* focal blur: on when aperture > 0 and blur_samples > 0 */
+  double aperture, focal_distance, confidence, variance;
+  int blur_samples, blur_samples_min;
 } camera;
+
+/* ---- Atmosphere ----------------------------------------------------- */
+
+typedef enum fog_kind { FOG_CONSTANT = 1, FOG_GROUND = 2 } fog_kind;
+
+typedef struct fog {
+  fog_kind kind;
+  double distance;
+  rgbft colour;
+  double offset, alt;            /* ground fog: its height and falloff */
+  vec3 up;                       /* ground fog: the direction of height */
+  double turbulence, turb_depth; /* read; turbulence waits for patterns */
+  struct fog *next;
+} fog;
+
+/* sky_sphere: pigments seen in every direction a ray leaves the scene */
+typedef struct sky_sphere {
+  const pigment **layers; /* top first */
+  uint32_t n_layers;
+  rgb emission;
+  xform *trans; /* NULL for identity */
+} sky_sphere;
 
 /* ---- The scene -------------------------------------------------------- */
 
@@ -160,6 +243,9 @@ typedef struct scene {
   int max_trace_level;
   double adc_bailout;
   rgb ambient_light;
+  rgb irid_wavelength; /* iridescence's wavelengths of red, green, blue */
+  fog *fogs;           /* in the order given */
+  sky_sphere *sky;     /* NULL: none */
   /* #version in effect at the end of the parse, and whether gamma
    * handling is on (POVRAY-PARITY.md, gamma table) */
   double version;

@@ -241,7 +241,7 @@ const shape_ops merge_ops = {
 void csg_prepare(arena *a, object *o) {
   for (uint32_t i = 0; i < o->n_kids; i++) csg_prepare(a, o->kids[i]);
   if (o->ops != &intersection_ops && o->ops != &merge_ops) return;
-  if (!o->more) o->more = ARENA_NEW(a, object_more);
+  object_more_of(a, o);
   object_more *m = o->more;
   m->kid_box = ARENA_ARRAY(a, bbox, o->n_kids ? o->n_kids : 1);
   m->kid_unbounded = ARENA_ARRAY(a, uint8_t, o->n_kids ? o->n_kids : 1);

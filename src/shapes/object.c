@@ -37,10 +37,17 @@ object *object_copy(arena *a, const object *src) {
   object *o = arena_dup(a, src, sizeof *o);
   if (src->ops && src->ops->copy) o->shape = src->ops->copy(a, src->shape);
   if (src->trans) o->trans = arena_dup(a, src->trans, sizeof *src->trans);
-  if (src->light) o->light = arena_dup(a, src->light, sizeof *src->light);
+  if (src->light) {
+    o->light = arena_dup(a, src->light, sizeof *src->light);
+    if (src->light->projected_through)
+      o->light->projected_through =
+          object_copy(a, src->light->projected_through);
+  }
   o->kids = copy_list(a, src->kids, src->n_kids);
   if (src->more) {
-    o->more = ARENA_NEW(a, object_more);
+    o->more = arena_dup(a, src->more, sizeof *src->more);
+    o->more->kid_box = NULL; /* made again by prepare */
+    o->more->kid_unbounded = NULL;
     o->more->clip = copy_list(a, src->more->clip, src->more->n_clip);
     o->more->n_clip = src->more->n_clip;
     o->more->bound = copy_list(a, src->more->bound, src->more->n_bound);
@@ -74,14 +81,20 @@ static texture *texture_transformed(arena *a, const texture *src,
   return layer;
 }
 
-static void light_transform(light *l, const xform *t) {
+/* A light's points move with it, its area axes turn with it; its
+ * looks_like object is one of its children and moves as they do. */
+static void light_transform(arena *a, light *l, const xform *t) {
   l->pos = xform_point(t, l->pos);
+  l->point_at = xform_point(t, l->point_at);
+  l->axis1 = xform_dir(t, l->axis1);
+  l->axis2 = xform_dir(t, l->axis2);
+  if (l->projected_through) object_transform(a, l->projected_through, t);
 }
 
 void object_transform(arena *a, object *o, const xform *t) {
   if (o->tex && !texture_is_plain(o->tex))
     o->tex = texture_transformed(a, o->tex, t);
-  if (o->light) light_transform(o->light, t);
+  if (o->light) light_transform(a, o->light, t);
   for (uint32_t i = 0; i < object_n_clip(o); i++)
     object_transform(a, o->more->clip[i], t);
   for (uint32_t i = 0; i < object_n_bound(o); i++)

@@ -1,0 +1,11 @@
+// scry-test: +W160 +H120
+// Two spotlights: radius, falloff and tightness (POV-Ray keeps the angles as cosines).
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 6, -10> look_at <0, 0, 0> right x*4/3 angle 50 }
+plane { y, 0 pigment { rgb 0.8 } }
+sphere { <-1.5, 1, 0>, 1 pigment { rgb <1, 0.3, 0.2> } finish { phong 0.6 } }
+box { <0.8, 0, -0.8>, <2.4, 1.6, 0.8> pigment { rgb <0.3, 0.6, 1> } finish { specular 0.5 } }
+cylinder { <0, 0, 2>, <0, 2.5, 2>, 0.3 pigment { rgb <0.4, 1, 0.4> } }
+light_source { <2, 8, -3>, rgb 1.2 spotlight point_at <0, 0, 0> radius 15 falloff 25 tightness 5 }
+light_source { <-6, 5, -2>, rgb <0.3, 0.3, 0.5> spotlight point_at <-1.5, 0, 0> radius 8 falloff 12 }
