@@ -82,7 +82,7 @@ tests_tools_scry_compare_LDADD = $(SCRY_LIBS)
 
 UNIT_TESTS = \
 	tests/unit/test_math tests/unit/test_shapes tests/unit/test_lexer \
-	tests/unit/test_parser tests/unit/test_image
+	tests/unit/test_parser tests/unit/test_image tests/unit/test_roots
 check_PROGRAMS += $(UNIT_TESTS)
 UNIT_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
 UNIT_LDADD = $(SCRY_LIBS) $(CMOCKA_LIBS)
@@ -96,6 +96,8 @@ tests_unit_test_parser_CFLAGS = $(UNIT_CFLAGS)
 tests_unit_test_parser_LDADD = $(UNIT_LDADD)
 tests_unit_test_image_CFLAGS = $(UNIT_CFLAGS)
 tests_unit_test_image_LDADD = $(UNIT_LDADD)
+tests_unit_test_roots_CFLAGS = $(UNIT_CFLAGS)
+tests_unit_test_roots_LDADD = $(UNIT_LDADD)
 
 # The language cases (tests/lang/*.scn, each with its exact expected
 # output) and the regression scenes (tests/scenes/*.pov, each compared with
@@ -120,7 +122,7 @@ EXTRA_DIST += tests/lang.tap tests/scenes.tap tests/cli.tap tests/regen-refs tes
 # an in-tree build leaves test logs beside the cases
 dist-hook:
 	rm -f $(distdir)/tests/*/*.log $(distdir)/tests/*/*.trs $(distdir)/tests/lang/tmp-*
-	rm -rf $(distdir)/bench/results/tmp
+	rm -rf $(distdir)/bench/results
 
 clean-local:
 	rm -rf tests/out
