@@ -935,9 +935,12 @@ value eval_object_value(lang *L, ast *node) {
  * sky, location, look_at, then the transformations in their order. */
 typedef struct camera_items {
   bool kind_set, right, direction, angle, up, sky, location, look_at;
+  bool focal_point;
   camera_kind kind;
   vec3 v_right, v_direction, v_up, v_sky, v_location, v_look_at;
-  double v_angle;
+  vec3 v_focal_point;
+  double v_angle, v_angle2;
+  bool angle2;
 } camera_items;
 
 /* sky and the view direction this close to parallel leave no right
@@ -969,36 +972,87 @@ static void look_at(camera *c, vec3 sky, vec3 at, srcloc where) {
 
 static void apply_camera_items(lang *L, camera *c, const camera_items *ci,
                                ast *node, vec3 *sky) {
+  /* the length POV-Ray takes as the focal distance when none is given:
+     1, or the direction's length after angle or look_at */
+  double direction_length = 1;
   if (ci->kind_set) c->kind = ci->kind;
   if (ci->right) c->right = ci->v_right;
   if (ci->direction) c->direction = ci->v_direction;
-  if (ci->angle && c->kind == CAMERA_PERSPECTIVE) {
-    if (ci->v_angle <= 0 || ci->v_angle >= 180)
-      diag_error(node->loc, "a perspective camera's angle must be between 0 "
-                            "and 180 degrees");
-    else
-      c->direction =
-          v3_scale(v3_norm(c->direction),
-                   v3_len(c->right) / (2 * tan(ci->v_angle * DEG / 2)));
+  if (ci->angle) {
+    bool flat = c->kind == CAMERA_PERSPECTIVE || c->kind == CAMERA_ORTHOGRAPHIC;
+    if (ci->v_angle < 0) {
+      diag_error(node->loc, "a camera's angle cannot be negative");
+    } else if (c->kind == CAMERA_SPHERICAL) {
+      c->h_angle = ci->v_angle;
+      c->v_angle = ci->angle2 ? ci->v_angle2 : ci->v_angle / 2;
+    } else if (flat && ci->v_angle >= 180) {
+      diag_error(node->loc, "a %s camera's angle must be below 180 degrees",
+                 c->kind == CAMERA_PERSPECTIVE ? "perspective"
+                                               : "orthographic");
+    } else {
+      c->angle = ci->v_angle;
+      if (flat && ci->v_angle > 0) {
+        direction_length = v3_len(c->right) / (2 * tan(ci->v_angle * DEG / 2));
+        c->direction = v3_scale(v3_norm(c->direction), direction_length);
+      }
+    }
   }
   if (ci->up) c->up = ci->v_up;
   if (ci->sky) *sky = ci->v_sky;
   if (ci->location) c->location = ci->v_location;
-  if (ci->look_at) look_at(c, *sky, ci->v_look_at, node->loc);
+  if (ci->look_at) {
+    direction_length = v3_len(c->direction);
+    look_at(c, *sky, ci->v_look_at, node->loc);
+    c->look_at = ci->v_look_at;
+  }
   /* orthographic without up and right, or with angle: the view of a
    * perspective camera at the look_at plane */
   if (c->kind == CAMERA_ORTHOGRAPHIC && (!(ci->up || ci->right) || ci->angle)) {
-    vec3 target =
-        ci->look_at ? ci->v_look_at : v3_add(c->location, c->direction);
-    double dist = v3_len(v3_sub(target, c->location));
+    /* POV-Ray measures to the last look_at (<0, 0, 1> if none was given) */
+    double dist = v3_len(v3_sub(c->look_at, c->location));
     double dlen = v3_len(c->direction);
-    if (ci->angle) dlen = v3_len(c->right) / (2 * tan(ci->v_angle * DEG / 2));
-    if (dlen > 0) {
+    if (dist > 1e-10 && dlen > 1e-10) {
       c->right = v3_scale(c->right, dist / dlen);
       c->up = v3_scale(c->up, dist / dlen);
     }
   }
+  if (ci->focal_point)
+    c->focal_distance = v3_len(v3_sub(ci->v_focal_point, c->location));
+  if (c->focal_distance < 0) c->focal_distance = direction_length;
+  if (c->focal_distance == 0) c->focal_distance = 1;
   (void)L;
+}
+
+/* camera { TYPE ... }: POV-Ray wants the type before anything else. */
+static bool camera_type_item(lang *L, ast *it, camera_items *ci, bool late) {
+  camera_kind k;
+  switch (it->kind) {
+  case K_PERSPECTIVE: k = CAMERA_PERSPECTIVE; break;
+  case K_ORTHOGRAPHIC: k = CAMERA_ORTHOGRAPHIC; break;
+  case K_FISHEYE: k = CAMERA_FISHEYE; break;
+  case K_ULTRA_WIDE_ANGLE: k = CAMERA_ULTRA_WIDE_ANGLE; break;
+  case K_OMNIMAX: k = CAMERA_OMNIMAX; break;
+  case K_PANORAMIC: k = CAMERA_PANORAMIC; break;
+  case K_SPHERICAL: k = CAMERA_SPHERICAL; break;
+  case K_CYLINDER: {
+    double n = item_float(L, it);
+    if (n != 1 && n != 2 && n != 3 && n != 4) {
+      diag_error(it->vloc[0],
+                 "a cylinder camera is of type 1, 2, 3 or 4, "
+                 "not %g",
+                 n);
+      return true;
+    }
+    k = (camera_kind)(CAMERA_CYLINDER_1 + (int)n - 1);
+    break;
+  }
+  default: return false;
+  }
+  if (late)
+    diag_error(it->loc, "the camera's type must come before its other items");
+  ci->kind_set = true;
+  ci->kind = k;
+  return true;
 }
 
 static const camera *eval_camera(lang *L, ast *node) {
@@ -1007,16 +1061,54 @@ static const camera *eval_camera(lang *L, ast *node) {
   camera_items ci;
   memset(&ci, 0, sizeof ci);
   vec3 sky = v3(0, 1, 0);
+  bool late = false; /* an item other than the type came already */
   for (ast *it = node->kids; it; it = it->next) {
+    if (camera_type_item(L, it, &ci, late)) continue;
+    if (it->kind != AST_IDENT) late = true;
     switch (it->kind) {
     case AST_IDENT:
       *c = *it->v[0].u.cam;
       sky = c->sky;
       break;
-    case K_PERSPECTIVE: ci.kind_set = true, ci.kind = CAMERA_PERSPECTIVE; break;
-    case K_ORTHOGRAPHIC:
-      ci.kind_set = true, ci.kind = CAMERA_ORTHOGRAPHIC;
+    case K_APERTURE: c->aperture = item_float(L, it); break;
+    case K_BLUR_SAMPLES: {
+      /* blur_samples [MIN,] MAX */
+      double a = item_float(L, it);
+      double b = it->n > 1
+                     ? expr_get_float(L, &it->v[1], it->vloc[1], "blur_samples")
+                     : 0;
+      if (a <= 0 || (it->n > 1 && b < a)) {
+        diag_error(it->vloc[0], "blur_samples must be at least 1 (and the "
+                                "minimum no more than the maximum)");
+        break;
+      }
+      c->blur_samples_min = it->n > 1 ? value_to_int(a) : 0;
+      c->blur_samples = value_to_int(it->n > 1 ? b : a);
       break;
+    }
+    case K_FOCAL_POINT:
+      ci.focal_point = true;
+      ci.v_focal_point =
+          expr_get_vec3(L, &it->v[0], it->vloc[0], "focal_point");
+      break;
+    case K_CONFIDENCE: {
+      double k = item_float(L, it);
+      if (k > 0 && k < 1)
+        c->confidence = k;
+      else
+        diag_warning(it->vloc[0], "confidence must be between 0 and 1; the "
+                                  "default 0.9 stays");
+      break;
+    }
+    case K_VARIANCE: {
+      double k = item_float(L, it);
+      if (k >= 0 && k <= 1)
+        c->variance = k;
+      else
+        diag_warning(it->vloc[0], "variance must be between 0 and 1; the "
+                                  "default stays");
+      break;
+    }
 #define VEC_ITEM(tok, field, name)                                             \
   case tok:                                                                    \
     ci.field = true;                                                           \
@@ -1029,7 +1121,12 @@ static const camera *eval_camera(lang *L, ast *node) {
       VEC_ITEM(K_RIGHT, right, "right")
       VEC_ITEM(K_SKY, sky, "sky")
 #undef VEC_ITEM
-    case K_ANGLE: ci.angle = true, ci.v_angle = item_float(L, it); break;
+    case K_ANGLE:
+      ci.angle = true, ci.v_angle = item_float(L, it);
+      ci.angle2 = it->n > 1;
+      if (ci.angle2)
+        ci.v_angle2 = expr_get_float(L, &it->v[1], it->vloc[1], "angle");
+      break;
     default: break;
     }
   }
@@ -1270,6 +1367,89 @@ static void give_default_texture(lang *L, object *o) {
 
 /* ---- Statements ------------------------------------------------------ */
 
+/* fog { ... }: POV-Ray's defaults are a constant fog of distance 0 (no
+ * fog at all until a distance is given), black, up along y. */
+static void eval_fog(lang *L, ast *node) {
+  fog *f = ARENA_NEW(L->mem, fog);
+  f->kind = FOG_CONSTANT;
+  f->up = v3(0, 1, 0);
+  f->turb_depth = 0.5;
+  for (ast *it = node->kids; it; it = it->next) {
+    xform t;
+    switch (it->kind) {
+    case K_FOG_TYPE: {
+      double k = item_float(L, it);
+      if (k == 1 || k == 2)
+        f->kind = (fog_kind)(int)k;
+      else
+        diag_warning(it->vloc[0],
+                     "fog_type is 1 (constant) or 2 (ground), "
+                     "not %g",
+                     k);
+      break;
+    }
+    case K_DISTANCE: f->distance = item_float(L, it); break;
+    case K_COLOR:
+      f->colour = expr_get_colour(L, &it->v[0], it->vloc[0], "the fog's color");
+      break;
+    case K_FOG_OFFSET: f->offset = item_float(L, it); break;
+    case K_FOG_ALT: f->alt = item_float(L, it); break;
+    case K_UP: f->up = expr_get_vec3(L, &it->v[0], it->vloc[0], "up"); break;
+    case K_TURBULENCE:
+      f->turbulence =
+          v3_len(expr_get_vec3(L, &it->v[0], it->vloc[0], "turbulence"));
+      break;
+    case K_TURB_DEPTH: f->turb_depth = item_float(L, it); break;
+    case K_OMEGA:
+    case K_LAMBDA:
+    case K_OCTAVES: break; /* turbulence's own parameters */
+    default:
+      if (eval_xform_item(L, it, &t))
+        f->up = xform_dir(&t, f->up);
+      else
+        misplaced(it, "a fog");
+      break;
+    }
+  }
+  if (v3_len(f->up) > 0) f->up = v3_norm(f->up);
+  not_rendered(L, node->loc, f->turbulence != 0, "fog turbulence");
+  /* the order of fogs changes nothing: keep them as given */
+  fog **tail = &L->scene->fogs;
+  while (*tail) tail = &(*tail)->next;
+  *tail = f;
+}
+
+/* sky_sphere { pigment { } ... [emission C] [TRANSFORMATIONS] } */
+static void eval_sky_sphere(lang *L, ast *node) {
+  sky_sphere *sk = ARENA_NEW(L->mem, sky_sphere);
+  sk->emission = rgb_grey(1);
+  uint32_t n = 0;
+  for (ast *it = node->kids; it; it = it->next) n += it->kind == K_PIGMENT;
+  if (n == 0) {
+    diag_error(node->loc, "a sky_sphere needs at least one pigment");
+    return;
+  }
+  sk->layers = ARENA_ARRAY(L->mem, const pigment *, n);
+  for (ast *it = node->kids; it; it = it->next) {
+    xform t;
+    if (it->kind == K_PIGMENT) {
+      sk->layers[sk->n_layers++] =
+          keep_pigment(L, eval_pigment(L, it, &pigment_default));
+    } else if (it->kind == K_EMISSION) {
+      sk->emission = colour_rgb(L, it, "emission");
+    } else if (eval_xform_item(L, it, &t)) {
+      if (!sk->trans) {
+        sk->trans = ARENA_NEW(L->mem, xform);
+        xform_identity(sk->trans);
+      }
+      xform_then(sk->trans, &t);
+    } else {
+      misplaced(it, "a sky_sphere");
+    }
+  }
+  L->scene->sky = sk;
+}
+
 void eval_statement(lang *L, ast *node) {
   if (L->opt->dump_ast)
     ast_dump(L->opt->dump_out ? L->opt->dump_out : stdout, node, 0);
@@ -1280,6 +1460,8 @@ void eval_statement(lang *L, ast *node) {
     L->scene->background =
         expr_get_colour(L, &node->v[0], node->vloc[0], "the background");
     break;
+  case K_FOG: eval_fog(L, node); break;
+  case K_SKY_SPHERE: eval_sky_sphere(L, node); break;
   default: {
     object *o = eval_object(L, node);
     if (o) {

@@ -10,4 +10,16 @@
  * the centre of pixel (i, j) is (i + 0.5, j + 0.5). */
 ray camera_ray(const camera *c, double x, double y, int width, int height);
 
+/* The same, for every kind of camera (POV-Ray's formulas); false where
+ * the camera sees nothing (outside a fisheye's circle): that pixel is
+ * black.  camera_ray gives such a ray a zero direction. */
+bool camera_ray_at(const camera *c, double x, double y, int width, int height,
+                   ray *out);
+
+/* Whether every camera ray starts at the camera's location (so that the
+ * interiors it starts in are found once). */
+bool camera_rays_share_origin(const camera *c);
+
+bool camera_focal_blur(const camera *c);
+
 #endif

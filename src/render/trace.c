@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "render/camera.h"
 #include "render/lighting.h"
 #include "render/stats.h"
 #include "util/arena.h"
@@ -30,7 +31,8 @@ static const texture default_texture = {&pigment_default, &finish_default, NULL,
                                         NULL};
 
 static const void *interior_key(const object *o);
-static bool stack_push(inside_stack *st, const void *key, const interior *in);
+static const interior *interior_of(const object *o);
+static bool stack_push(inside_stack *st, const object *o);
 
 /* The interiors containing p: the objects with an interior of their own
  * (the others change nothing a ray could see), as POV-Ray sets up each
@@ -39,7 +41,7 @@ static void interiors_at(const world *w, vec3 p, inside_stack *st) {
   st->n = 0;
   for (uint32_t i = 0; i < w->n_with_interior; i++) {
     const object *o = w->with_interior[i];
-    if (object_inside(o, p)) stack_push(st, interior_key(o), o->interior);
+    if (object_inside(o, p)) stack_push(st, o);
   }
 }
 
@@ -80,15 +82,25 @@ static void stack_remove(inside_stack *st, int at) {
   for (int i = at; i + 1 < st->n; i++) {
     st->key[i] = st->key[i + 1];
     st->in[i] = st->in[i + 1];
+    st->hollow[i] = st->hollow[i + 1];
   }
   st->n--;
 }
 
-static bool stack_push(inside_stack *st, const void *key, const interior *in) {
+static bool stack_push(inside_stack *st, const object *o) {
   if (st->n >= TRACE_MAX_INSIDE) return false;
-  st->key[st->n] = key;
-  st->in[st->n] = in;
+  st->key[st->n] = interior_key(o);
+  st->in[st->n] = interior_of(o);
+  st->hollow[st->n] = (o->flags & OBJ_HOLLOW) != 0;
   st->n++;
+  return true;
+}
+
+/* A ray inside a solid (not hollow) object sees no fog (POV-Ray's
+ * "hollow ray"). */
+static bool stack_hollow(const inside_stack *st) {
+  for (int i = 0; i < st->n; i++)
+    if (!st->hollow[i]) return false;
   return true;
 }
 
@@ -146,7 +158,7 @@ static rgb shadow_filter(const tracer *t, const light *l, vec3 p, vec3 dir,
       lc = interior_fade(in.in[at], lc, h.t - entered[at]);
       for (int i = at; i + 1 < in.n; i++) entered[i] = entered[i + 1];
       stack_remove(&in, at);
-    } else if (stack_push(&in, interior_key(o), interior_of(o))) {
+    } else if (stack_push(&in, o)) {
       entered[in.n - 1] = h.t;
     }
   }
@@ -469,7 +481,7 @@ static void cross(const inside_stack *st, const object *o, crossing *c) {
   } else {
     c->n_from = medium_ior(st);
     c->n_to = c->in->ior;
-    stack_push(&c->beyond, interior_key(o), c->in);
+    stack_push(&c->beyond, o);
   }
 }
 
@@ -600,6 +612,86 @@ static rgb interior_fade(const interior *in, rgb c, double d) {
   return rgb_make(c.r * k[0], c.g * k[1], c.b * k[2]);
 }
 
+/* How far a ray that leaves the scene goes through fog (POV-Ray's
+ * BOUND_HUGE): far enough for any fog to be complete. */
+#define FOG_MISS_DEPTH 2e10
+
+/* The share of light that crosses `width` of fog f along ray r from its
+ * origin: exp(-width / distance), a ground fog's density falling off
+ * above its offset as 1 / (1 + h^2) in units of fog_alt. */
+static double fog_transmittance(const fog *f, const ray *r, double width) {
+  if (f->kind != FOG_GROUND) return exp(-width / f->distance);
+  double y1 = v3_dot(r->o, f->up);
+  double y2 = v3_dot(v3_madd(r->o, r->d, width), f->up);
+  double start = (y1 - f->offset) / f->alt, end = (y2 - f->offset) / f->alt;
+  double density;
+  if (start <= 0) {
+    density = end <= 0 ? 1 : (atan(end) - start) / (end - start);
+  } else if (end <= 0) {
+    density = (atan(start) - end) / (start - end);
+  } else if (fabs(start - end) > 1e-10) {
+    density = (atan(start) - atan(end)) / (start - end);
+  } else {
+    density = 1 / (start * start + 1);
+  }
+  return exp(-width * density / f->distance);
+}
+
+/* The colour c seen through all the fogs over `width` along r; a shadow
+ * ray is only dimmed, it gains no fog colour. */
+static rgb fog_apply(const scene *s, const ray *r, double width, rgb c,
+                     bool shadow) {
+  rgb att = rgb_grey(1), add = rgb_grey(0);
+  for (const fog *f = s->fogs; f; f = f->next) {
+    if (fabs(f->distance) <= 1e-10) continue;
+    double k = fog_transmittance(f, r, width);
+    /* the fog's transmit is the least it lets through */
+    if (k < f->colour.t) k = f->colour.t;
+    rgbft fc = f->colour;
+    att = rgb_mul(att, rgb_make(k * ((1 - fc.f) + fc.f * fc.r),
+                                k * ((1 - fc.f) + fc.f * fc.g),
+                                k * ((1 - fc.f) + fc.f * fc.b)));
+    if (!shadow) add = rgb_add(add, rgb_scale(rgbft_rgb(fc), 1 - k));
+  }
+  return rgb_add(add, rgb_mul(att, c));
+}
+
+/* What a ray that meets nothing sees: the sky_sphere's layers over the
+ * background (POV-Ray's two formulas, before and from version 3.7). */
+static rgb sky_colour(const tracer *t, const ray *r) {
+  const scene *s = t->s;
+  const sky_sphere *sk = s->sky;
+  rgb bg = rgbft_rgb(s->background);
+  if (!sk) return bg;
+  vec3 p = sk->trans ? xform_inv_point(sk->trans, r->d) : r->d;
+  rgb col = rgb_grey(0);
+  if (t->legacy_opacity) {
+    rgbft fil = {1, 1, 1, 1, 1};
+    double trans = 1;
+    for (int i = (int)sk->n_layers - 1; i >= 0; i--) {
+      rgbft c = pigment_at(sk->layers[i], p);
+      col = rgb_add(col, rgb_scale(rgbft_rgb(c), trans * (1 - c.f - c.t)));
+      fil = (rgbft){fil.r * c.r, fil.g * c.g, fil.b * c.b, fil.f * c.f,
+                    fil.t * c.t};
+      trans = fabs(fil.f) + fabs(fil.t);
+    }
+    col = rgb_mul(col, sk->emission);
+    return rgb_add(
+        col, rgb_mul(bg, rgb_make(fil.r * fil.f + fil.t, fil.g * fil.f + fil.t,
+                                  fil.b * fil.f + fil.t)));
+  }
+  rgb fil = rgb_grey(1);
+  for (int i = (int)sk->n_layers - 1; i >= 0; i--) {
+    rgbft c = pigment_at(sk->layers[i], p);
+    rgb seen = rgb_scale(rgbft_rgb(c), 1 - c.f - c.t);
+    col = rgb_add(col, rgb_mul(rgb_mul(seen, fil), sk->emission));
+    fil = rgb_mul(fil,
+                  rgb_make(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t));
+  }
+  /* the background is one more layer, opaque (no alpha channel) */
+  return rgb_add(col, rgb_mul(bg, fil));
+}
+
 static rgb trace(const tracer *t, const ray *r, int level, double weight,
                  const inside_stack *st, ray_kind kind) {
   const scene *s = t->s;
@@ -618,15 +710,16 @@ static rgb trace(const tracer *t, const ray *r, int level, double weight,
     c = shade(t, r, &h, level, weight, st);
     dist = h.t;
   } else {
-    c = rgbft_rgb(s->background);
-    dist = INFINITY;
+    c = sky_colour(t, r);
+    dist = FOG_MISS_DEPTH;
   }
-  (void)dist;
+  if (s->fogs && stack_hollow(st)) c = fog_apply(s, r, dist, c, false);
   return c;
 }
 
 rgb trace_camera_ray(const tracer *t, const ray *r) {
-  if (t->s->cam.kind == CAMERA_PERSPECTIVE)
+  if (r->d.x == 0 && r->d.y == 0 && r->d.z == 0) return rgb_grey(0);
+  if (camera_rays_share_origin(&t->s->cam))
     return trace(t, r, 0, 1.0, &t->camera_inside, RAY_CAMERA);
   inside_stack st;
   interiors_at(t->w, r->o, &st);

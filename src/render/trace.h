@@ -19,6 +19,7 @@
 typedef struct inside_stack {
   const void *key[TRACE_MAX_INSIDE];
   const interior *in[TRACE_MAX_INSIDE];
+  bool hollow[TRACE_MAX_INSIDE]; /* the object is hollow */
   int n;
 } inside_stack;
 
