@@ -54,7 +54,7 @@ libscry_a_SOURCES = \
 	src/accel/bvh.c src/accel/bvh.h \
 	src/render/stats.c src/render/stats.h src/render/world.c \
 	src/render/world.h src/render/camera.c src/render/camera.h \
-	src/render/trace.c src/render/trace.h src/render/lighting.c src/render/lighting.h src/render/render.c \
+	src/render/trace.c src/render/trace.h src/render/lighting.c src/render/lighting.h src/render/atmosphere.c src/render/atmosphere.h src/render/render.c \
 	src/render/render.h \
 	src/image/image.c src/image/image.h src/image/png.c src/image/png.h \
 	src/image/compare.c src/image/compare.h \
@@ -82,7 +82,8 @@ tests_tools_scry_compare_LDADD = $(SCRY_LIBS)
 
 UNIT_TESTS = \
 	tests/unit/test_math tests/unit/test_shapes tests/unit/test_lexer \
-	tests/unit/test_parser tests/unit/test_image tests/unit/test_roots
+	tests/unit/test_parser tests/unit/test_image tests/unit/test_roots \
+	tests/unit/test_lighting
 check_PROGRAMS += $(UNIT_TESTS)
 UNIT_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
 UNIT_LDADD = $(SCRY_LIBS) $(CMOCKA_LIBS)
@@ -98,6 +99,8 @@ tests_unit_test_image_CFLAGS = $(UNIT_CFLAGS)
 tests_unit_test_image_LDADD = $(UNIT_LDADD)
 tests_unit_test_roots_CFLAGS = $(UNIT_CFLAGS)
 tests_unit_test_roots_LDADD = $(UNIT_LDADD)
+tests_unit_test_lighting_CFLAGS = $(UNIT_CFLAGS)
+tests_unit_test_lighting_LDADD = $(UNIT_LDADD)
 
 # The language cases (tests/lang/*.scn, each with its exact expected
 # output) and the regression scenes (tests/scenes/*.pov, each compared with

@@ -916,7 +916,6 @@ static object *eval_object(lang *L, ast *node) {
   if (o->interior) {
     o->interior = (interior *)intern(L, o->interior, sizeof *o->interior);
     not_rendered(L, node->loc, o->interior->dispersion != 1, "dispersion");
-    not_rendered(L, node->loc, o->interior->caustics != 0, "caustics");
   }
   return o;
 }
@@ -1181,6 +1180,9 @@ static void eval_global_settings(lang *L, ast *node) {
     case K_ADC_BAILOUT: s->adc_bailout = item_float(L, it); break;
     case K_AMBIENT_LIGHT:
       s->ambient_light = colour_rgb(L, it, "ambient_light");
+      break;
+    case K_IRID_WAVELENGTH:
+      s->irid_wavelength = colour_rgb(L, it, "irid_wavelength");
       break;
     default: break; /* accepted, no effect on a Whitted render */
     }

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "render/camera.h"
+#include "render/atmosphere.h"
 #include "render/lighting.h"
 #include "render/stats.h"
 #include "util/arena.h"
@@ -143,15 +144,32 @@ static rgb shadow_filter(const tracer *t, const light *l, vec3 p, vec3 dir,
   inside_stack in = *st;
   double entered[TRACE_MAX_INSIDE] = {0};
   double tmin = SHADOW_TOLERANCE;
+  /* media_attenuation: fog dims the light on its way, in hollow space */
+  bool fogged = l->media_attenuation && l->media_interaction && t->s->fogs;
+  double seg = 0; /* where the current stretch of the path began */
   while (tmin < tmax) {
     hit h;
     stats_ray(RAY_SHADOW);
     if (!world_intersect(t->w, &r, tmin, tmax, 0, &h)) break;
     tmin = h.t + SHADOW_STEP;
+    if (fogged && !(h.obj->flags & OBJ_NO_SHADOW)) {
+      if (stack_hollow(&in)) {
+        ray part = {v3_madd(p, dir, seg), dir};
+        lc = fog_apply(t->s, &part, h.t - seg, lc, true);
+      }
+      seg = h.t;
+    }
     const object *o = h.obj;
     if (o->flags & OBJ_NO_SHADOW) continue;
     vec3 q = v3_madd(p, dir, h.t);
     lc = rgb_mul(lc, surface_filter(texture_of(o), q));
+    if (o->interior && o->interior->caustics != 0) {
+      /* fake caustics: light passing a transparent surface head on is
+         brightened, 1 + |N.L|^(45 caustics) (POV-Ray's formula) */
+      vec3 n = v3_norm(object_normal(o, q, &h));
+      double k = 1 + pow(fabs(v3_dot(n, dir)), 45 * o->interior->caustics);
+      lc = rgb_scale(lc, k);
+    }
     if (is_dark(lc)) return rgb_grey(0);
     int at = stack_find(&in, interior_key(o));
     if (at >= 0) {
@@ -161,6 +179,10 @@ static rgb shadow_filter(const tracer *t, const light *l, vec3 p, vec3 dir,
     } else if (stack_push(&in, o)) {
       entered[in.n - 1] = h.t;
     }
+  }
+  if (fogged && dist > seg && stack_hollow(&in)) {
+    ray part = {v3_madd(p, dir, seg), dir};
+    lc = fog_apply(t->s, &part, dist - seg, lc, true);
   }
   return lc;
 }
@@ -284,6 +306,18 @@ typedef struct surface {
   bool double_illuminate;
 } surface;
 
+/* Iridescence of a thin film, for light arriving along l and seen along
+ * e: the phase difference of the two paths against each colour's
+ * wavelength (in microns: global_settings irid_wavelength). */
+static rgb irid_tint(const tracer *t, const finish *f, vec3 n, vec3 l, vec3 e) {
+  double phase =
+      2 * M_PI * f->irid_thickness * (fabs(v3_dot(n, l)) + fabs(v3_dot(n, e)));
+  rgb wl = t->s->irid_wavelength;
+  return rgb_make(1 + f->irid * cos(phase / wl.r),
+                  1 + f->irid * cos(phase / wl.g),
+                  1 + f->irid * cos(phase / wl.b));
+}
+
 /* A deterministic stand-in for POV-Ray's random crand graininess. */
 static double crand_at(vec3 p) {
   return area_jitter(p, 31, 17, 5) + 0.5;
@@ -326,16 +360,7 @@ static rgb light_contribution(const tracer *t, const surface *sf,
       }
     }
   }
-  if (f->irid > 0) {
-    /* a thin film: the phase difference of the light and view paths,
-       against each colour's (POV-Ray's "guessed") wavelength */
-    double phase = 2 * M_PI * f->irid_thickness *
-                   (fabs(v3_dot(sf->n, ldir)) + fabs(v3_dot(sf->n, sf->in)));
-    rgb wl = t->s->irid_wavelength;
-    sum = rgb_mul(sum, rgb_make(1 + f->irid * cos(phase / wl.r),
-                                1 + f->irid * cos(phase / wl.g),
-                                1 + f->irid * cos(phase / wl.b)));
-  }
+  if (f->irid > 0) sum = rgb_mul(sum, irid_tint(t, f, sf->n, ldir, sf->in));
   return sum;
 }
 
@@ -540,6 +565,7 @@ static rgb shade(const tracer *t, const ray *r, const hit *h, int level,
   rgb result = rgb_grey(0);
   rgb filter = rgb_grey(1); /* what the layers so far let through */
   layer_reflection refl[MAX_REFLECTING_LAYERS];
+  const finish *refl_finish[MAX_REFLECTING_LAYERS];
   int n_refl = 0;
   double refl_w = 0;
   for (const texture *l = texture_of(o); l; l = l->next) {
@@ -563,6 +589,7 @@ static rgb shade(const tracer *t, const ray *r, const hit *h, int level,
     if (rgb_max(rho) > 0 && n_refl < MAX_REFLECTING_LAYERS) {
       refl[n_refl].rho = rgb_mul(rho, filter);
       refl[n_refl].exponent = f->refl_exponent;
+      refl_finish[n_refl] = f;
       refl_w = fmax(refl_w, rgb_max(refl[n_refl].rho));
       n_refl++;
     }
@@ -591,6 +618,9 @@ static rgb shade(const tracer *t, const ray *r, const hit *h, int level,
         seen = rgb_make(pow(fmax(0, rc.r), 1 / refl[i].exponent),
                         pow(fmax(0, rc.g), 1 / refl[i].exponent),
                         pow(fmax(0, rc.b), 1 / refl[i].exponent));
+      /* iridescence tints what the surface reflects too */
+      if (refl_finish[i]->irid > 0)
+        seen = rgb_mul(seen, irid_tint(t, refl_finish[i], sf.n, rr.d, sf.in));
       result = rgb_add(result, rgb_mul(seen, refl[i].rho));
     }
   }
@@ -610,50 +640,6 @@ static rgb interior_fade(const interior *in, rgb c, double d) {
              (1 - base[i]) / (1 + pow(d / in->fade_distance, in->fade_power));
   }
   return rgb_make(c.r * k[0], c.g * k[1], c.b * k[2]);
-}
-
-/* How far a ray that leaves the scene goes through fog (POV-Ray's
- * BOUND_HUGE): far enough for any fog to be complete. */
-#define FOG_MISS_DEPTH 2e10
-
-/* The share of light that crosses `width` of fog f along ray r from its
- * origin: exp(-width / distance), a ground fog's density falling off
- * above its offset as 1 / (1 + h^2) in units of fog_alt. */
-static double fog_transmittance(const fog *f, const ray *r, double width) {
-  if (f->kind != FOG_GROUND) return exp(-width / f->distance);
-  double y1 = v3_dot(r->o, f->up);
-  double y2 = v3_dot(v3_madd(r->o, r->d, width), f->up);
-  double start = (y1 - f->offset) / f->alt, end = (y2 - f->offset) / f->alt;
-  double density;
-  if (start <= 0) {
-    density = end <= 0 ? 1 : (atan(end) - start) / (end - start);
-  } else if (end <= 0) {
-    density = (atan(start) - end) / (start - end);
-  } else if (fabs(start - end) > 1e-10) {
-    density = (atan(start) - atan(end)) / (start - end);
-  } else {
-    density = 1 / (start * start + 1);
-  }
-  return exp(-width * density / f->distance);
-}
-
-/* The colour c seen through all the fogs over `width` along r; a shadow
- * ray is only dimmed, it gains no fog colour. */
-static rgb fog_apply(const scene *s, const ray *r, double width, rgb c,
-                     bool shadow) {
-  rgb att = rgb_grey(1), add = rgb_grey(0);
-  for (const fog *f = s->fogs; f; f = f->next) {
-    if (fabs(f->distance) <= 1e-10) continue;
-    double k = fog_transmittance(f, r, width);
-    /* the fog's transmit is the least it lets through */
-    if (k < f->colour.t) k = f->colour.t;
-    rgbft fc = f->colour;
-    att = rgb_mul(att, rgb_make(k * ((1 - fc.f) + fc.f * fc.r),
-                                k * ((1 - fc.f) + fc.f * fc.g),
-                                k * ((1 - fc.f) + fc.f * fc.b)));
-    if (!shadow) add = rgb_add(add, rgb_scale(rgbft_rgb(fc), 1 - k));
-  }
-  return rgb_add(add, rgb_mul(att, c));
 }
 
 /* What a ray that meets nothing sees: the sky_sphere's layers over the

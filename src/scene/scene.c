@@ -58,8 +58,8 @@ void scene_init(scene *s) {
   s->max_trace_level = SCENE_MAX_TRACE_LEVEL;
   s->adc_bailout = SCENE_ADC_BAILOUT;
   s->ambient_light = rgb_grey(1);
-  /* POV-Ray's defaults: its "guessed" wavelengths, not the physical ones */
-  s->irid_wavelength = rgb_make(0.25, 0.18, 0.14);
+  /* POV-Ray 3.7's default (observed): red 700, green 520, blue 480 nm */
+  s->irid_wavelength = rgb_make(0.70, 0.52, 0.48);
 }
 
 void scene_free(scene *s) {

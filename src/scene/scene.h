@@ -243,7 +243,8 @@ typedef struct scene {
   int max_trace_level;
   double adc_bailout;
   rgb ambient_light;
-  rgb irid_wavelength; /* iridescence's wavelengths of red, green, blue */
+  rgb irid_wavelength; /* iridescence's wavelengths of red, green, blue,
+                          in microns */
   fog *fogs;           /* in the order given */
   sky_sphere *sky;     /* NULL: none */
   /* #version in effect at the end of the parse, and whether gamma

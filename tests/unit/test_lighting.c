@@ -1,0 +1,225 @@
+/* Unit tests: light geometry (spotlight cone, cylinder beam, fading,
+ * parallel and cylinder rays, area light points, orient) and fog, against
+ * values worked out by hand from POV-Ray's formulas. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "render/atmosphere.h"
+#include "render/lighting.h"
+
+#define DEG (M_PI / 180)
+
+static void near(double got, double want, double tol) {
+  if (fabs(got - want) > tol)
+    fail_msg("got %.12g, want %.12g (tolerance %g)", got, want, tol);
+}
+
+static void near_v(vec3 got, vec3 want, double tol) {
+  near(got.x, want.x, tol);
+  near(got.y, want.y, tol);
+  near(got.z, want.z, tol);
+}
+
+/* A light as eval_light leaves it, aimed from pos at point_at. */
+static light make_light(light_kind kind, vec3 pos, vec3 at) {
+  light l;
+  memset(&l, 0, sizeof l);
+  l.kind = kind;
+  l.pos = pos;
+  l.point_at = at;
+  l.dir = v3_norm(v3_sub(at, pos));
+  l.colour = rgb_grey(1);
+  l.adaptive = LIGHT_ADAPTIVE_DEFAULT;
+  return l;
+}
+
+static void cubic_spline_steps(void **state) {
+  (void)state;
+  near(light_cubic_spline(0, 1, 0.5), 0.5, 1e-15);
+  /* s = (0.3 - 0.2) / 0.4 = 0.25: (3 - 0.5) 0.0625 */
+  near(light_cubic_spline(0.2, 0.6, 0.3), 0.15625, 1e-15);
+  near(light_cubic_spline(0.2, 0.6, 0.1), 0, 0);
+  near(light_cubic_spline(0.2, 0.6, 0.6), 1, 0);
+}
+
+/* The direction toward a spotlight at the origin from a point at angle
+ * a off its axis (+z). */
+static double spot_at(const light *l, double a) {
+  vec3 p = v3(sin(a), 0, cos(a));
+  vec3 dir;
+  double depth;
+  light_ray(l, p, v3(0, 0, 0), &dir, &depth);
+  return light_attenuation(l, p, dir, depth);
+}
+
+static void spotlight_cone(void **state) {
+  (void)state;
+  light l = make_light(LIGHT_SPOT, v3(0, 0, 0), v3(0, 0, 5));
+  l.radius = cos(30 * DEG);
+  l.falloff = cos(45 * DEG);
+  near(spot_at(&l, 20 * DEG), 1, 1e-12);
+  near(spot_at(&l, 50 * DEG), 0, 0);
+  /* between: s = (cos 37.5 - cos 45) / (cos 30 - cos 45) */
+  double c = cos(37.5 * DEG);
+  double s = (c - cos(45 * DEG)) / (cos(30 * DEG) - cos(45 * DEG));
+  near(spot_at(&l, 37.5 * DEG), (3 - 2 * s) * s * s, 1e-12);
+  l.tightness = 2;
+  near(spot_at(&l, 37.5 * DEG), c * c * (3 - 2 * s) * s * s, 1e-12);
+  near(spot_at(&l, 20 * DEG), pow(cos(20 * DEG), 2), 1e-12);
+  /* behind the light */
+  near(spot_at(&l, 120 * DEG), 0, 0);
+}
+
+static double beam_at(const light *l, vec3 p) {
+  vec3 dir;
+  double depth;
+  light_ray(l, p, v3(0, 0, 0), &dir, &depth);
+  return light_attenuation(l, p, dir, depth);
+}
+
+static void cylinder_beam(void **state) {
+  (void)state;
+  light l = make_light(LIGHT_CYLINDER, v3(0, 10, 0), v3(0, 0, 0));
+  l.parallel = true;
+  l.radius = 1;
+  l.falloff = 2;
+  near(beam_at(&l, v3(0.5, 0, 0)), 1, 1e-12);
+  /* 1.5 from the axis: d = 0.25, spline(0, 0.5, 0.25) = 0.5 */
+  near(beam_at(&l, v3(1.5, 0, 0)), 0.5, 1e-12);
+  near(beam_at(&l, v3(2.5, 0, 0)), 0, 0);
+  near(beam_at(&l, v3(0, 12, 0)), 0, 0); /* behind the light */
+  l.tightness = 1;
+  near(beam_at(&l, v3(0.5, 0, 0)), 0.75, 1e-12);
+}
+
+static void fading(void **state) {
+  (void)state;
+  light l = make_light(LIGHT_POINT, v3(0, 4, 0), v3(0, 0, 1));
+  l.fade_distance = 2;
+  l.fade_power = 2;
+  /* 2 / (1 + (4/2)^2) */
+  near(beam_at(&l, v3(0, 0, 0)), 0.4, 1e-12);
+  /* fade_distance 0: POV-Ray 3.7 does not fade */
+  l.fade_distance = 0;
+  near(beam_at(&l, v3(0, 0, 0)), 1, 0);
+}
+
+static void parallel_and_cylinder_rays(void **state) {
+  (void)state;
+  light l = make_light(LIGHT_POINT, v3(0, 10, 0), v3(0, 0, 0));
+  l.parallel = true;
+  vec3 dir;
+  double depth;
+  light_ray(&l, v3(3, 2, 0), v3(0, 0, 0), &dir, &depth);
+  near_v(dir, v3(0, 1, 0), 1e-12);
+  near(depth, 8, 1e-12); /* to the plane through the light */
+  l.kind = LIGHT_CYLINDER;
+  light_ray(&l, v3(3, 2, 0), v3(0, 0, 0), &dir, &depth);
+  near_v(dir, v3(0, 1, 0), 1e-12);
+  near(depth, 8, 1e-12);
+  /* a point light: straight to it */
+  l.kind = LIGHT_POINT;
+  l.parallel = false;
+  light_ray(&l, v3(0, 6, 0), v3(0, 0, 0), &dir, &depth);
+  near_v(dir, v3(0, 1, 0), 1e-12);
+  near(depth, 4, 1e-12);
+}
+
+static void area_points(void **state) {
+  (void)state;
+  light l = make_light(LIGHT_POINT, v3(0, 0, 0), v3(0, 0, 1));
+  l.area = true;
+  l.size1 = 3;
+  l.size2 = 3;
+  vec3 a1 = v3(2, 0, 0), a2 = v3(0, 0, 2);
+  near_v(light_area_offset(&l, 0, 0, a1, a2), v3(-1, 0, -1), 1e-15);
+  near_v(light_area_offset(&l, 2, 1, a1, a2), v3(1, 0, 0), 1e-15);
+  /* one point along an axis: the centre on that axis */
+  l.size2 = 1;
+  near_v(light_area_offset(&l, 1, 0, a1, a2), v3(0, 0, 0), 1e-15);
+  /* circular: the corner comes in to the circle, 0.499 (nudged) times
+     max/length = 1/sqrt(2) */
+  l.size2 = 3;
+  l.circular = true;
+  double k = -0.499 / sqrt(2) * 2;
+  near_v(light_area_offset(&l, 0, 0, a1, a2), v3(k, 0, k), 1e-12);
+}
+
+static void oriented_axes(void **state) {
+  (void)state;
+  light l = make_light(LIGHT_POINT, v3(0, 0, 0), v3(0, 0, 1));
+  l.axis1 = v3(0, 3, 0);
+  vec3 a1, a2;
+  light_oriented_axes(&l, v3(1, 0, 0), &a1, &a2);
+  near_v(a1, v3(0, -3, 0), 1e-12);
+  near_v(a2, v3(0, 0, -3), 1e-12);
+  /* along z: crossed with y instead */
+  light_oriented_axes(&l, v3(0, 0, 1), &a1, &a2);
+  near(v3_len(a1), 3, 1e-12);
+  near(v3_dot(a1, v3(0, 0, 1)), 0, 1e-12);
+}
+
+static void fog_density(void **state) {
+  (void)state;
+  fog f;
+  memset(&f, 0, sizeof f);
+  f.kind = FOG_CONSTANT;
+  f.distance = 2;
+  ray r = {v3(0, 0, 0), v3(0, 1, 0)};
+  near(fog_transmittance(&f, &r, 2), exp(-1), 1e-15);
+  /* ground fog from its offset up one fog_alt: mean density atan(1) */
+  f.kind = FOG_GROUND;
+  f.up = v3(0, 1, 0);
+  f.alt = 1;
+  f.distance = 1;
+  near(fog_transmittance(&f, &r, 1), exp(-atan(1.0)), 1e-15);
+  /* all below the offset: as dense as a constant fog */
+  f.offset = 5;
+  near(fog_transmittance(&f, &r, 1), exp(-1), 1e-15);
+}
+
+static void fog_colour(void **state) {
+  (void)state;
+  fog f;
+  memset(&f, 0, sizeof f);
+  f.kind = FOG_CONSTANT;
+  f.distance = 1;
+  f.colour = (rgbft){1, 0, 0, 0, 0};
+  scene s;
+  memset(&s, 0, sizeof s);
+  s.fogs = &f;
+  ray r = {v3(0, 0, 0), v3(0, 0, 1)};
+  double k = exp(-1);
+  rgb c = fog_apply(&s, &r, 1, rgb_make(0, 0, 1), false);
+  near(c.r, 1 - k, 1e-15);
+  near(c.b, k, 1e-15);
+  /* a shadow ray is dimmed, never coloured */
+  c = fog_apply(&s, &r, 1, rgb_make(0, 0, 1), true);
+  near(c.r, 0, 0);
+  near(c.b, k, 1e-15);
+  /* transmit is the least the fog lets through */
+  f.colour.t = 0.5;
+  c = fog_apply(&s, &r, 1, rgb_make(0, 0, 1), false);
+  near(c.b, 0.5, 1e-15);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(cubic_spline_steps),
+      cmocka_unit_test(spotlight_cone),
+      cmocka_unit_test(cylinder_beam),
+      cmocka_unit_test(fading),
+      cmocka_unit_test(parallel_and_cylinder_rays),
+      cmocka_unit_test(area_points),
+      cmocka_unit_test(oriented_axes),
+      cmocka_unit_test(fog_density),
+      cmocka_unit_test(fog_colour),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
