@@ -8,6 +8,7 @@
 #include "render/camera.h"
 #include "render/atmosphere.h"
 #include "render/lighting.h"
+#include "render/plan.h"
 #include "render/stats.h"
 #include "util/arena.h"
 
@@ -50,6 +51,7 @@ void tracer_init(tracer *t, const world *w) {
   t->w = w;
   t->s = w->scene;
   t->legacy_opacity = !(t->s->version_set && t->s->version >= 3.7);
+  plan_scene(&t->plan, t->s, false);
   interiors_at(w, t->s->cam.location, &t->camera_inside);
 }
 
@@ -150,7 +152,8 @@ static rgb shadow_filter(const tracer *t, const light *l, vec3 p, vec3 dir,
   while (tmin < tmax) {
     hit h;
     stats_ray(RAY_SHADOW);
-    if (!world_intersect(t->w, &r, tmin, tmax, 0, &h)) break;
+    /* only objects that cast shadows are looked for */
+    if (!world_intersect(t->w, &r, tmin, tmax, OBJ_NO_SHADOW, &h)) break;
     tmin = h.t + SHADOW_STEP;
     if (fogged && !(h.obj->flags & OBJ_NO_SHADOW)) {
       if (stack_hollow(&in)) {
@@ -415,7 +418,7 @@ static rgb one_light(const tracer *t, const surface *sf, const finish *f,
     if (f->diffuse_back == 0) return rgb_grey(0);
     back = true;
   }
-  if (!l->shadowless || l->projected_through) {
+  if ((!l->shadowless && t->plan.on[EFFECT_SHADOWS]) || l->projected_through) {
     lc = l->area ? area_shadow_filter(t, l, sf->p, ldir, lc, st)
                  : shadow_filter(t, l, sf->p, ldir, depth, lc, st);
     if (is_dark(lc)) return rgb_grey(0);
@@ -579,10 +582,17 @@ static rgb shade(const tracer *t, const ray *r, const hit *h, int level,
     layer = rgb_scale(layer, opacity);
     layer = rgb_add(layer, direct_light(t, &sf, o, f, col, opacity, st));
     result = rgb_add(result, rgb_mul(layer, filter));
-    rgb rho = reflectivity(f, cos_i, cr.n_to / cr.n_from);
-    if (f->refl_metallic > 0)
-      rho = metallic_tint(rho, col, f->refl_metallic, cos_i);
-    rgb pass = rgb_make(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t);
+    /* the plan knows whether anything in the scene reflects or lets
+       light through at all */
+    rgb rho = rgb_grey(0);
+    if (t->plan.on[EFFECT_REFLECTION]) {
+      rho = reflectivity(f, cos_i, cr.n_to / cr.n_from);
+      if (f->refl_metallic > 0)
+        rho = metallic_tint(rho, col, f->refl_metallic, cos_i);
+    }
+    rgb pass = rgb_grey(0);
+    if (t->plan.on[EFFECT_TRANSMISSION])
+      pass = rgb_make(c.r * c.f + c.t, c.g * c.f + c.t, c.b * c.f + c.t);
     /* conserve_energy: what is reflected is not also transmitted */
     if (f->conserve_energy)
       pass = rgb_mul(pass, rgb_make(1 - rho.r, 1 - rho.g, 1 - rho.b));

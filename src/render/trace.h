@@ -5,6 +5,7 @@
 #ifndef SCRY_RENDER_TRACE_H
 #define SCRY_RENDER_TRACE_H
 
+#include "render/plan.h"
 #include "render/world.h"
 #include "scene/colour.h"
 #include "shapes/shape.h"
@@ -27,6 +28,7 @@ typedef struct tracer {
   const world *w;
   const scene *s;
   bool legacy_opacity; /* scenes below version 3.7 */
+  effect_plan plan;    /* the effects the scene calls for */
   /* the interiors the camera is in (a perspective camera's rays all start
    * at its location; an orthographic camera's are found ray by ray) */
   inside_stack camera_inside;

@@ -36,6 +36,9 @@ static inline rgb rgb_madd(rgb a, rgb b, double s) {
 static inline double rgb_max(rgb a) {
   return fmax(a.r, fmax(a.g, a.b));
 }
+static inline double rgb_min(rgb a) {
+  return a.r < a.g ? (a.r < a.b ? a.r : a.b) : (a.g < a.b ? a.g : a.b);
+}
 static inline rgb rgbft_rgb(rgbft c) {
   return rgb_make(c.r, c.g, c.b);
 }
