@@ -556,6 +556,19 @@ shape:
 | K_QUADRIC '{' expr opt_comma expr opt_comma expr opt_comma expr object_mods '}'
     { $$ = ast_block(L, K_QUADRIC, @1, 4, (value[]){$3, $5, $7, $9},
                      (srcloc[]){@3, @5, @7, @9}, $10); }
+| K_TORUS '{' expr opt_comma expr object_mods '}'
+    { $$ = ast_block(L, K_TORUS, @1, 2, V2($3, $5), L2(@3, @5), $6); }
+| K_OVUS '{' expr opt_comma expr object_mods '}'
+    { $$ = ast_block(L, K_OVUS, @1, 2, V2($3, $5), L2(@3, @5), $6); }
+| K_SUPERELLIPSOID '{' expr object_mods '}'
+    { $$ = ast_block(L, K_SUPERELLIPSOID, @1, 1, V1($3), L1(@3), $4); }
+/* the coefficients are the block's first item, a list (coefs) */
+| K_CUBIC '{' coefs object_mods '}'
+    { $$ = ast_block(L, K_CUBIC, @1, 0, NULL, NULL, ast_list_join(ast_list_one($3), $4)); }
+| K_QUARTIC '{' coefs object_mods '}'
+    { $$ = ast_block(L, K_QUARTIC, @1, 0, NULL, NULL, ast_list_join(ast_list_one($3), $4)); }
+| K_POLY '{' expr opt_comma coefs object_mods '}'
+    { $$ = ast_block(L, K_POLY, @1, 1, V1($3), L1(@3), ast_list_join(ast_list_one($5), $6)); }
 /* sphere { SphereId ... } and the like: a copy, as object { } */
 | K_SPHERE '{' OBJECT_ID object_mods '}'   { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
 | K_BOX '{' OBJECT_ID object_mods '}'      { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
@@ -564,6 +577,27 @@ shape:
 | K_PLANE '{' OBJECT_ID object_mods '}'    { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
 | K_DISC '{' OBJECT_ID object_mods '}'     { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
 | K_QUADRIC '{' OBJECT_ID object_mods '}'  { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
+| K_TORUS '{' OBJECT_ID object_mods '}'    { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
+| K_OVUS '{' OBJECT_ID object_mods '}'     { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
+| K_SUPERELLIPSOID '{' OBJECT_ID object_mods '}' { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
+| K_CUBIC '{' OBJECT_ID object_mods '}'    { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
+| K_QUARTIC '{' OBJECT_ID object_mods '}'  { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
+| K_POLY '{' OBJECT_ID object_mods '}'     { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
+;
+
+/* <A1, A2, ...>: the coefficients of poly, cubic and quartic, as many as
+ * given (the evaluator checks the count), commas optional as in vectors.
+ * An AST_LIST of AST_VALUE items. */
+%type <node> coefs;
+%type <list> coef_list;
+coefs:
+  '<' coef_list '>'           { $$ = ast_block(L, AST_LIST, @1, 0, NULL, NULL, $2); }
+;
+
+coef_list:
+  expr %prec OPT_COMMA        { $$ = ast_list_one(ast_new(L, AST_VALUE, @1, 1, V1($1), L1(@1))); }
+| coef_list opt_comma expr %prec OPT_COMMA
+    { $$ = ast_list_add($1, ast_new(L, AST_VALUE, @3, 1, V1($3), L1(@3))); }
 ;
 
 /* POV-Ray reads a CSG's children first, then its modifiers. */
@@ -618,6 +652,7 @@ light_item:
 | K_AREA_ILLUMINATION opt_num { $$ = ast_new(L, K_AREA_ILLUMINATION, @1, 1, V1($2), L1(@1)); }
 | K_MEDIA_INTERACTION opt_num { $$ = ast_new(L, K_MEDIA_INTERACTION, @1, 1, V1($2), L1(@1)); }
 | K_MEDIA_ATTENUATION opt_num { $$ = ast_new(L, K_MEDIA_ATTENUATION, @1, 1, V1($2), L1(@1)); }
+| K_PHOTONS '{' sim_items '}' { $$ = ast_new(L, K_PHOTONS, @1, 0, NULL, NULL); }
 /* the object, then its own modifiers; it stands at the light's place */
 | K_LOOKS_LIKE '{' object object_mods '}'
     { $$ = ast_block(L, K_LOOKS_LIKE, @1, 0, NULL, NULL, ast_list_join(ast_list_one($3), $4)); }
@@ -642,6 +677,10 @@ object_mod:
 | interior
 | K_NO_SHADOW                 { $$ = ast_new(L, K_NO_SHADOW, @1, 0, NULL, NULL); }
 | K_GLOBAL_LIGHTS opt_num     { $$ = ast_new(L, K_GLOBAL_LIGHTS, @1, 1, V1($2), L1(@1)); }
+/* photon and radiosity settings of an object: read, no effect without
+   those features */
+| K_PHOTONS '{' sim_items '}'   { $$ = ast_new(L, K_PHOTONS, @1, 0, NULL, NULL); }
+| K_RADIOSITY '{' sim_items '}' { $$ = ast_new(L, K_RADIOSITY, @1, 0, NULL, NULL); }
 | K_OPEN                      { $$ = ast_new(L, K_OPEN, @1, 0, NULL, NULL); }
 | K_INVERSE                   { $$ = ast_new(L, K_INVERSE, @1, 0, NULL, NULL); }
 | K_NO_IMAGE opt_num          { $$ = ast_new(L, K_NO_IMAGE, @1, 1, V1($2), L1(@1)); }
@@ -798,6 +837,36 @@ finish_item:
 | K_CONSERVE_ENERGY opt_num   { $$ = ast_new(L, K_CONSERVE_ENERGY, @1, 1, V1($2), L1(@1)); }
 ;
 
+/* The settings of simulations scry does not do (radiosity, photons,
+ * subsurface): their values are read and checked as expressions, then
+ * dropped. */
+sim_items:
+  %empty
+| sim_items sim_kw sim_args
+;
+
+sim_args:
+  %empty
+| sim_arg_list
+;
+
+sim_arg_list:
+  expr                        { (void)$1; }
+| string                      { (void)$1; }
+| sim_arg_list ',' expr       { (void)$3; }
+;
+
+sim_kw:
+  K_ADC_BAILOUT | K_ALWAYS_SAMPLE | K_BRIGHTNESS | K_COUNT | K_ERROR_BOUND
+| K_GRAY_THRESHOLD | K_LOW_ERROR_FACTOR | K_MAX_SAMPLE | K_MEDIA
+| K_MAXIMUM_REUSE | K_MINIMUM_REUSE | K_NEAREST_COUNT | K_NORMAL
+| K_PRETRACE_START | K_PRETRACE_END | K_RECURSION_LIMIT | K_SUBSURFACE
+| K_SPACING | K_GATHER | K_JITTER | K_MAX_TRACE_LEVEL | K_SAVE_FILE
+| K_LOAD_FILE | K_AUTOSTOP | K_EXPAND_THRESHOLDS | K_RADIUS | K_TARGET
+| K_REFRACTION | K_REFLECTION | K_COLLECT | K_PASS_THROUGH | K_IMPORTANCE
+| K_AREA_LIGHT | K_SPLIT_UNION | K_TRANSLUCENCY
+;
+
 irid_items:
   %empty                      { $$ = ast_list_empty(); }
 | irid_items irid_item        { $$ = ast_list_add($1, $2); }
@@ -901,6 +970,10 @@ gs_item:
 | K_MAX_TRACE_LEVEL expr      { $$ = ast_new(L, K_MAX_TRACE_LEVEL, @1, 1, V1($2), L1(@2)); }
 | K_ADC_BAILOUT expr          { $$ = ast_new(L, K_ADC_BAILOUT, @1, 1, V1($2), L1(@2)); }
 | K_AMBIENT_LIGHT colour      { $$ = ast_new(L, K_AMBIENT_LIGHT, @1, 1, V1($2), L1(@2)); }
+/* read, so that scenes using them render (without them, and told so) */
+| K_RADIOSITY '{' sim_items '}' { $$ = ast_new(L, K_RADIOSITY, @1, 0, NULL, NULL); }
+| K_PHOTONS '{' sim_items '}'   { $$ = ast_new(L, K_PHOTONS, @1, 0, NULL, NULL); }
+| K_SUBSURFACE '{' sim_items '}' { $$ = ast_new(L, K_SUBSURFACE, @1, 0, NULL, NULL); }
 | K_MAX_INTERSECTIONS expr    { $$ = ast_new(L, K_MAX_INTERSECTIONS, @1, 1, V1($2), L1(@2)); }
 | K_NUMBER_OF_WAVES expr      { $$ = ast_new(L, K_NUMBER_OF_WAVES, @1, 1, V1($2), L1(@2)); }
 | K_NOISE_GENERATOR expr      { $$ = ast_new(L, K_NOISE_GENERATOR, @1, 1, V1($2), L1(@2)); }
