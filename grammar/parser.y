@@ -556,19 +556,6 @@ shape:
 | K_QUADRIC '{' expr opt_comma expr opt_comma expr opt_comma expr object_mods '}'
     { $$ = ast_block(L, K_QUADRIC, @1, 4, (value[]){$3, $5, $7, $9},
                      (srcloc[]){@3, @5, @7, @9}, $10); }
-| K_TORUS '{' expr opt_comma expr object_mods '}'
-    { $$ = ast_block(L, K_TORUS, @1, 2, V2($3, $5), L2(@3, @5), $6); }
-| K_OVUS '{' expr opt_comma expr object_mods '}'
-    { $$ = ast_block(L, K_OVUS, @1, 2, V2($3, $5), L2(@3, @5), $6); }
-| K_SUPERELLIPSOID '{' expr object_mods '}'
-    { $$ = ast_block(L, K_SUPERELLIPSOID, @1, 1, V1($3), L1(@3), $4); }
-/* the coefficients are the block's first item, a list (coefs) */
-| K_CUBIC '{' coefs object_mods '}'
-    { $$ = ast_block(L, K_CUBIC, @1, 0, NULL, NULL, ast_list_join(ast_list_one($3), $4)); }
-| K_QUARTIC '{' coefs object_mods '}'
-    { $$ = ast_block(L, K_QUARTIC, @1, 0, NULL, NULL, ast_list_join(ast_list_one($3), $4)); }
-| K_POLY '{' expr opt_comma coefs object_mods '}'
-    { $$ = ast_block(L, K_POLY, @1, 1, V1($3), L1(@3), ast_list_join(ast_list_one($5), $6)); }
 /* sphere { SphereId ... } and the like: a copy, as object { } */
 | K_SPHERE '{' OBJECT_ID object_mods '}'   { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
 | K_BOX '{' OBJECT_ID object_mods '}'      { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
@@ -577,27 +564,6 @@ shape:
 | K_PLANE '{' OBJECT_ID object_mods '}'    { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
 | K_DISC '{' OBJECT_ID object_mods '}'     { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
 | K_QUADRIC '{' OBJECT_ID object_mods '}'  { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
-| K_TORUS '{' OBJECT_ID object_mods '}'    { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
-| K_OVUS '{' OBJECT_ID object_mods '}'     { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
-| K_SUPERELLIPSOID '{' OBJECT_ID object_mods '}' { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
-| K_CUBIC '{' OBJECT_ID object_mods '}'    { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
-| K_QUARTIC '{' OBJECT_ID object_mods '}'  { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
-| K_POLY '{' OBJECT_ID object_mods '}'     { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
-;
-
-/* <A1, A2, ...>: the coefficients of poly, cubic and quartic, as many as
- * given (the evaluator checks the count), commas optional as in vectors.
- * An AST_LIST of AST_VALUE items. */
-%type <node> coefs;
-%type <list> coef_list;
-coefs:
-  '<' coef_list '>'           { $$ = ast_block(L, AST_LIST, @1, 0, NULL, NULL, $2); }
-;
-
-coef_list:
-  expr %prec OPT_COMMA        { $$ = ast_list_one(ast_new(L, AST_VALUE, @1, 1, V1($1), L1(@1))); }
-| coef_list opt_comma expr %prec OPT_COMMA
-    { $$ = ast_list_add($1, ast_new(L, AST_VALUE, @3, 1, V1($3), L1(@3))); }
 ;
 
 /* POV-Ray reads a CSG's children first, then its modifiers. */

@@ -454,12 +454,6 @@ static bool is_object_node(const ast *n) {
   case K_CONE:
   case K_DISC:
   case K_QUADRIC:
-  case K_TORUS:
-  case K_OVUS:
-  case K_SUPERELLIPSOID:
-  case K_CUBIC:
-  case K_QUARTIC:
-  case K_POLY:
   case K_MERGE:
   case K_INTERSECTION:
   case K_DIFFERENCE: return true;
@@ -717,80 +711,6 @@ static object *eval_cone(lang *L, ast *node) {
   return cone_new(L->mem, base, r1, cap, r2, cyl || r1 == r2);
 }
 
-/* torus { MAJOR, MINOR } */
-static object *eval_torus(lang *L, ast *node) {
-  double r[2];
-  for (int i = 0; i < 2; i++) {
-    r[i] = expr_get_float(L, &node->v[i], node->vloc[i],
-                          i ? "the minor radius of a torus"
-                            : "the major radius of a torus");
-    if (r[i] < 0)
-      diag_warning(node->vloc[i], "negative torus radius; using %g", -r[i]);
-  }
-  return torus_new(L->mem, r[0], r[1]);
-}
-
-/* ovus { BOTTOM_RADIUS, TOP_RADIUS }: a top radius of twice the bottom
- * one or more makes the top sphere alone, as POV-Ray does. */
-static object *eval_ovus(lang *L, ast *node) {
-  double b =
-      expr_get_float(L, &node->v[0], node->vloc[0], "the radius of an ovus");
-  double t =
-      expr_get_float(L, &node->v[1], node->vloc[1], "the radius of an ovus");
-  if (b < 0 || t < 0) {
-    diag_error(node->loc, "both radii of an ovus must be positive");
-    return NULL;
-  }
-  if (t < 2 * b) return ovus_new(L->mem, b, t);
-  diag_warning(node->vloc[1],
-               "the top radius of an ovus should be less than twice the "
-               "bottom one; using a sphere, which is what it would be");
-  return sphere_new(L->mem, v3(0, b, 0), t);
-}
-
-/* superellipsoid { <E, N> } */
-static object *eval_superellipsoid(lang *L, ast *node) {
-  vec3 v = expr_get_vec3(L, &node->v[0], node->vloc[0],
-                         "the exponents of a superellipsoid");
-  if (!(v.x > 0 && v.y > 0)) {
-    diag_error(node->vloc[0],
-               "the exponents of a superellipsoid must be positive");
-    return NULL;
-  }
-  return superellipsoid_new(L->mem, v.x, v.y);
-}
-
-/* poly { ORDER, <COEFFICIENTS> }, cubic { <20 COEFFICIENTS> } and
- * quartic { <35 COEFFICIENTS> }: the coefficients are the block's first
- * item, an AST_LIST of values. */
-static object *eval_poly(lang *L, ast *node) {
-  const char *name = lex_keyword_name(node->kind);
-  int order = node->kind == K_CUBIC ? 3 : node->kind == K_QUARTIC ? 4 : 0;
-  if (!order) {
-    double f =
-        expr_get_float(L, &node->v[0], node->vloc[0], "the order of a poly");
-    order = value_to_int(f);
-    if (order < 2 || order > POLY_MAX_ORDER) {
-      diag_error(node->vloc[0], "the order of a poly must be from 2 to %d",
-                 POLY_MAX_ORDER);
-      return NULL;
-    }
-  }
-  ast *list = node->kids;
-  int want = poly_term_count(order), got = 0;
-  for (ast *c = list->kids; c; c = c->next) got++;
-  if (got != want) {
-    diag_error(list->loc, "a %s of order %d takes %d coefficients, not %d",
-               name, order, want, got);
-    return NULL;
-  }
-  double *coef = ARENA_ARRAY(L->mem, double, want);
-  int i = 0;
-  for (ast *c = list->kids; c; c = c->next)
-    coef[i++] = expr_get_float(L, &c->v[0], c->loc, "a coefficient");
-  return poly_new(L->mem, order, coef);
-}
-
 static object *eval_shape(lang *L, ast *node) {
   switch (node->kind) {
   case K_SPHERE: {
@@ -852,12 +772,6 @@ static object *eval_shape(lang *L, ast *node) {
         expr_get_float(L, &node->v[3], node->vloc[3], "the quadric's constant");
     return quadric_new(L->mem, c);
   }
-  case K_TORUS: return eval_torus(L, node);
-  case K_OVUS: return eval_ovus(L, node);
-  case K_SUPERELLIPSOID: return eval_superellipsoid(L, node);
-  case K_CUBIC:
-  case K_QUARTIC:
-  case K_POLY: return eval_poly(L, node);
   }
   return NULL;
 }
@@ -988,11 +902,7 @@ static object *eval_object(lang *L, ast *node) {
       mods = node->kids->next;
     }
     break;
-  default:
-    o = eval_shape(L, node);
-    /* the coefficients of poly, cubic and quartic come first */
-    if (mods && mods->kind == AST_LIST) mods = mods->next;
-    break;
+  default: o = eval_shape(L, node); break;
   }
   if (!o) return NULL;
   if (node->kind != K_OBJECT) o->loc = node->loc;
