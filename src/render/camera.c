@@ -151,6 +151,27 @@ bool camera_ray_at(const camera *c, double x, double y, int width, int height,
   return true;
 }
 
+bool camera_ray_blurred(const camera *c, double x, double y, int width,
+                        int height, double lens_u, double lens_v, ray *out) {
+  if (!camera_ray_at(c, x, y, width, height, out)) return false;
+  /* POV-Ray's lens: the eye moves across the view by (aperture / 2) times
+     a point of the unit-width disc, and the ray turns back to the point
+     it saw on the focal plane, focal_distance along the direction */
+  vec3 xperp = v3_norm(v3_cross(c->up, c->direction));
+  vec3 yperp = v3_norm(v3_cross(c->direction, xperp));
+  double r = c->aperture * 0.5;
+  vec3 shift = v3_sub(v3_scale(xperp, r * lens_u), v3_scale(yperp, r * lens_v));
+  double k = c->focal_distance / v3_len(c->direction);
+  /* camera_ray_at made a unit direction; POV-Ray scales the unnormalised
+     perspective direction, whose length along the view is |direction| */
+  double along = v3_dot(out->d, v3_norm(c->direction));
+  vec3 to_focus =
+      along > 0 ? v3_scale(out->d, v3_len(c->direction) / along) : out->d;
+  out->o = v3_add(out->o, shift);
+  out->d = v3_norm(v3_sub(v3_scale(to_focus, k), shift));
+  return true;
+}
+
 bool camera_rays_share_origin(const camera *c) {
   return c->kind != CAMERA_ORTHOGRAPHIC && c->kind != CAMERA_CYLINDER_3 &&
          c->kind != CAMERA_CYLINDER_4 && !camera_focal_blur(c);

@@ -22,4 +22,10 @@ bool camera_rays_share_origin(const camera *c);
 
 bool camera_focal_blur(const camera *c);
 
+/* A ray of a focal-blur camera through image position (x, y), from the
+ * point (lens_u, lens_v) of the lens, a disc of radius 0.5: sharp on the
+ * plane focal_distance ahead. */
+bool camera_ray_blurred(const camera *c, double x, double y, int width,
+                        int height, double lens_u, double lens_v, ray *out);
+
 #endif

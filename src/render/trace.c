@@ -721,3 +721,48 @@ rgb trace_camera_ray(const tracer *t, const ray *r) {
   interiors_at(t->w, r->o, &st);
   return trace(t, r, 0, 1.0, &st, RAY_CAMERA);
 }
+
+/* A number in [0, 1) from a pixel and a sample number (splitmix64). */
+static double sample_hash(uint64_t key) {
+  key += 0x9E3779B97F4A7C15ULL;
+  key = (key ^ (key >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  key = (key ^ (key >> 27)) * 0x94D049BB133111EBULL;
+  key ^= key >> 31;
+  return (double)(key >> 11) / 9007199254740992.0;
+}
+
+/* Focal blur: blur_samples rays through the pixel, each from its own
+ * point of the lens (a golden-angle spiral over the disc, turned by a
+ * hash of the pixel so that neighbours do not share a pattern) and its
+ * own place in the pixel (a 2-D golden-ratio sequence); the average.
+ * POV-Ray's own sample positions are random: the two agree in the mean,
+ * not pixel for pixel. */
+static rgb trace_blurred(const tracer *t, double x, double y, int w, int h) {
+  const camera *c = &t->s->cam;
+  int n = c->blur_samples;
+  uint64_t pixel = (uint64_t)(int64_t)floor(x) * 73856093u ^
+                   (uint64_t)(int64_t)floor(y) * 19349663u;
+  double turn = 2 * M_PI * sample_hash(pixel);
+  double sx = sample_hash(pixel + 1), sy = sample_hash(pixel + 2);
+  const double golden = M_PI * (3 - sqrt(5.0));
+  rgb sum = rgb_grey(0);
+  for (int i = 0; i < n; i++) {
+    double rad = 0.5 * sqrt((i + 0.5) / n), a = turn + i * golden;
+    double px = fmod(sx + i * 0.7548776662466927, 1.0) - 0.5;
+    double py = fmod(sy + i * 0.5698402909980532, 1.0) - 0.5;
+    ray r;
+    if (!camera_ray_blurred(c, x + px, y + py, w, h, rad * cos(a), rad * sin(a),
+                            &r))
+      continue; /* outside a fisheye's circle: black */
+    inside_stack st;
+    interiors_at(t->w, r.o, &st);
+    sum = rgb_add(sum, trace(t, &r, 0, 1.0, &st, RAY_CAMERA));
+  }
+  return rgb_scale(sum, 1.0 / n);
+}
+
+rgb trace_pixel_sample(const tracer *t, double x, double y, int w, int h) {
+  if (camera_focal_blur(&t->s->cam)) return trace_blurred(t, x, y, w, h);
+  ray r = camera_ray(&t->s->cam, x, y, w, h);
+  return trace_camera_ray(t, &r);
+}

@@ -37,5 +37,9 @@ typedef struct tracer {
 void tracer_init(tracer *t, const world *w);
 /* The colour seen along a camera ray. */
 rgb trace_camera_ray(const tracer *t, const ray *r);
+/* The colour at image position (x, y) of a w x h image (pixel centres at
+ * half-integers): one camera ray, or with focal blur the camera's
+ * blur_samples rays through the lens. */
+rgb trace_pixel_sample(const tracer *t, double x, double y, int w, int h);
 
 #endif
