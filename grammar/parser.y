@@ -1283,7 +1283,7 @@ static const char *symbol_text(yysymbol_kind_t sym) {
 
 static bool is_operator_symbol(yysymbol_kind_t s) {
   static const int ops[] = {'+', '-', '*', '/', '<', '>', '=', LE, GE, NE,
-                            '&', '|', '?', ':'};
+                            '&', '|', '?', ':', '.'};
   for (size_t i = 0; i < sizeof ops / sizeof *ops; i++)
     if (s == YYTRANSLATE(ops[i])) return true;
   return false;
@@ -1316,6 +1316,37 @@ static int yysymbol_token(yysymbol_kind_t s) {
   for (int t = 0; t <= YYMAXUTOK; t++)
     if (YYTRANSLATE(t) == s) return t;
   return -1;
+}
+
+/* The identifier token a block takes as its base (pigment { P ... }). */
+static int block_id_token(int kw) {
+  switch (kw) {
+  case K_PIGMENT: return PIGMENT_ID;
+  case K_TEXTURE: return TEXTURE_ID;
+  case K_FINISH: return FINISH_ID;
+  case K_INTERIOR: return INTERIOR_ID;
+  case K_CAMERA: return CAMERA_ID;
+  case K_TRANSFORM: return TRANSFORM_ID;
+  default: return 0;
+  }
+}
+
+/* An identifier of the wrong kind right inside a block, as in
+ * `pigment { TextureId }`: names the kind found and the kind the block
+ * takes. */
+static bool wrong_kind_in_block(struct lang *L, yysymbol_kind_t bad) {
+  if (L->last_tok_sym == SYM_NONE || L->last_tok != yysymbol_token(bad) ||
+      !is_whole_thing_id(L->last_tok) || L->n_open_braces == 0)
+    return false;
+  int kw = L->open_brace_kw[L->n_open_braces - 1];
+  int want = block_id_token(kw);
+  if (!want || want == L->last_tok) return false;
+  const char *found = lex_token_name(L->last_tok);
+  const char *wanted = lex_token_name(want);
+  diag_error(L->last_loc, "%s is %s %s, but %s { } takes %s %s here",
+             sym_name(L->last_tok_sym), article(found), found,
+             lex_keyword_name(kw), article(wanted), wanted);
+  return true;
 }
 
 /* Expected tokens are listed when there are few; where an expression
@@ -1360,6 +1391,7 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct lang *L) {
   char name[96] = "";
   if (L->last_tok_sym != SYM_NONE && L->last_tok == yysymbol_token(bad))
     snprintf(name, sizeof name, " %s", sym_name(L->last_tok_sym));
+  if (wrong_kind_in_block(L, bad)) return 0;
   if (is_operator_symbol(bad) && L->prev_tok_sym != SYM_NONE &&
       is_whole_thing_id(L->prev_tok)) {
     /* Ball + 1, A * 2 with A an array, S + "x" with S a string */

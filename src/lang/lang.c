@@ -106,6 +106,7 @@ static void run(parse_job *job) {
   expr_random_reset();
   arena_free(&L.ast_mem);
   free(L.open_braces);
+  free(L.open_brace_kw);
   free(dir);
   job->ok = diag_error_count() == 0;
 }

@@ -99,6 +99,7 @@ typedef struct lang {
   nested_parse parses[LANG_MAX_NESTED_PARSES + 1];
   /* the '{' delivered and not yet closed, for "has no matching '}'" */
   srcloc *open_braces;
+  int *open_brace_kw; /* the token before each open brace */
   int n_open_braces, cap_open_braces;
   bool aborted; /* a syntax error ended the parse */
   /* #version in effect */

@@ -1575,7 +1575,13 @@ static int next_token(lang *L, YYSTYPE *lval, srcloc *loc) {
         L->cap_open_braces = L->cap_open_braces ? L->cap_open_braces * 2 : 64;
         L->open_braces = xrealloc(L->open_braces, (size_t)L->cap_open_braces *
                                                       sizeof *L->open_braces);
+        L->open_brace_kw =
+            xrealloc(L->open_brace_kw,
+                     (size_t)L->cap_open_braces * sizeof *L->open_brace_kw);
       }
+      /* the keyword the block belongs to (sphere {, pigment {), for
+         messages */
+      L->open_brace_kw[L->n_open_braces] = L->last_tok;
       L->open_braces[L->n_open_braces++] = *loc;
       return kind;
     case '}':
