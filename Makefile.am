@@ -83,7 +83,7 @@ tests_tools_scry_compare_LDADD = $(SCRY_LIBS)
 UNIT_TESTS = \
 	tests/unit/test_math tests/unit/test_shapes tests/unit/test_lexer \
 	tests/unit/test_parser tests/unit/test_image tests/unit/test_roots \
-	tests/unit/test_lighting
+	tests/unit/test_lighting tests/unit/test_aa
 check_PROGRAMS += $(UNIT_TESTS)
 UNIT_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
 UNIT_LDADD = $(SCRY_LIBS) $(CMOCKA_LIBS)
@@ -101,6 +101,8 @@ tests_unit_test_roots_CFLAGS = $(UNIT_CFLAGS)
 tests_unit_test_roots_LDADD = $(UNIT_LDADD)
 tests_unit_test_lighting_CFLAGS = $(UNIT_CFLAGS)
 tests_unit_test_lighting_LDADD = $(UNIT_LDADD)
+tests_unit_test_aa_CFLAGS = $(UNIT_CFLAGS)
+tests_unit_test_aa_LDADD = $(UNIT_LDADD)
 
 # The language cases (tests/lang/*.scn, each with its exact expected
 # output) and the regression scenes (tests/scenes/*.pov, each compared with

@@ -89,6 +89,22 @@ static void print_times(double parse, const render_times *rt) {
   fprintf(stderr, "Render time  %10.3f s\n", rt->render);
 }
 
+/* The sampling the options ask for: --samples wins over +A. */
+static render_aa aa_settings(const options *o) {
+  render_aa aa = render_aa_default();
+  aa.threshold = o->aa_threshold;
+  aa.depth = o->aa_depth;
+  aa.jitter = o->jitter ? o->jitter_amount : 0;
+  aa.gamma = o->aa_gamma;
+  if (o->sample_grid) {
+    aa.method = RENDER_STRATIFIED;
+    aa.grid = o->sample_grid;
+  } else if (o->antialias) {
+    aa.method = o->aa_method == 2 ? RENDER_RECURSIVE : RENDER_ADAPTIVE;
+  }
+  return aa;
+}
+
 static int render_and_write(const options *o, scene *s, const char *out,
                             double parse_time) {
   framebuf fb;
@@ -97,8 +113,11 @@ static int render_and_write(const options *o, scene *s, const char *out,
                o->height);
     return EXIT_SCENE;
   }
-  render_options ro = {o->width, o->height, o->threads,
-                       !o->quiet && isatty(STDERR_FILENO)};
+  render_options ro = {.width = o->width,
+                       .height = o->height,
+                       .threads = o->threads,
+                       .progress = !o->quiet && isatty(STDERR_FILENO),
+                       .aa = aa_settings(o)};
   render_stats st;
   render_times rt;
   render_scene(s, &ro, &fb, &st, &rt);

@@ -12,15 +12,28 @@
 /* POV-Ray nests INI files at most ten deep. */
 #define INI_MAX_DEPTH 10
 
+/* Anti-aliasing limits and defaults, POV-Ray 3.7's (its manual, "Anti-
+ * Aliasing Options", and what it prints for out-of-range values). */
+#define AA_DEFAULT_THRESHOLD 0.3
+#define AA_MAX_THRESHOLD     1.0 /* larger thresholds act as 1 */
+#define AA_DEFAULT_DEPTH     3
+#define AA_MIN_DEPTH         1
+#define AA_MAX_DEPTH         9
+#define AA_DEFAULT_GAMMA     2.5
+#define JITTER_MAX_AMOUNT    1.0 /* larger amounts act as 1 */
+/* --samples: at most 64 x 64 samples per pixel */
+#define SAMPLES_MAX_GRID 64
+
 void options_init(options *o) {
   memset(o, 0, sizeof *o);
   o->width = OPTIONS_DEFAULT_WIDTH;
   o->height = OPTIONS_DEFAULT_HEIGHT;
-  o->aa_threshold = 0.3;
+  o->aa_threshold = AA_DEFAULT_THRESHOLD;
   o->aa_method = 1;
-  o->aa_depth = 3;
+  o->aa_depth = AA_DEFAULT_DEPTH;
   o->jitter = true;
   o->jitter_amount = 1.0;
+  o->aa_gamma = AA_DEFAULT_GAMMA;
   o->file_output = true;
 }
 
@@ -100,6 +113,87 @@ static bool parse_double(const origin *at, const char *what, const char *s,
   if (*s == '\0' || *end != '\0' || errno)
     return bad(at, "%s needs a number, not '%s'", what, s);
   *out = v;
+  return true;
+}
+
+static bool parse_int_range(const origin *at, const char *what, const char *s,
+                            int min, int max, int *out) {
+  char *end;
+  errno = 0;
+  long v = strtol(s, &end, 10);
+  if (*s == '\0' || *end != '\0' || errno || v < min || v > max) {
+    char msg[160];
+    if (max == min + 1)
+      snprintf(msg, sizeof msg, "%s needs %d or %d", what, min, max);
+    else
+      snprintf(msg, sizeof msg, "%s needs a whole number from %d to %d", what,
+               min, max);
+    return bad(at, "%s, not '%s'", msg, s);
+  }
+  *out = (int)v;
+  return true;
+}
+
+/* +A<t>, -A<t>, Antialias_Threshold.  POV-Ray 3.7 takes a threshold
+ * above 1 as 1 (so does scry, with a warning); a negative one is an
+ * error here. */
+static bool parse_threshold(const origin *at, const char *what, const char *s,
+                            double *out) {
+  double t;
+  if (!parse_double(at, what, s, &t)) return false;
+  if (t < 0)
+    return bad(at, "%s needs a threshold of 0 or more, not '%s'", what, s);
+  if (t > AA_MAX_THRESHOLD) {
+    warn(at, "%s: threshold %s is taken as 1, as POV-Ray 3.7 does", what, s);
+    t = AA_MAX_THRESHOLD;
+  }
+  *out = t;
+  return true;
+}
+
+/* +J<amount>, -J<amount>, Jitter_Amount: an amount of 0 or less turns
+ * jitter off (POV-Ray's rule); one above 1 is taken as 1, as POV-Ray
+ * 3.7 does. */
+static bool parse_jitter_amount(options *o, const origin *at, const char *what,
+                                const char *s) {
+  double a;
+  if (!parse_double(at, what, s, &a)) return false;
+  if (a > JITTER_MAX_AMOUNT) {
+    warn(at, "%s: jitter amount %s is taken as 1, as POV-Ray 3.7 does", what,
+         s);
+    a = JITTER_MAX_AMOUNT;
+  }
+  if (a <= 0)
+    o->jitter = false;
+  else
+    o->jitter_amount = a;
+  return true;
+}
+
+/* +AG, Antialias_Gamma: the gamma colours are compared with. */
+static bool parse_aa_gamma(const origin *at, const char *what, const char *s,
+                           double *out) {
+  double g;
+  if (!parse_double(at, what, s, &g)) return false;
+  if (!(g > 0)) return bad(at, "%s needs a gamma above 0, not '%s'", what, s);
+  *out = g;
+  return true;
+}
+
+/* --samples N: the smallest n x n grid with at least N samples. */
+static bool parse_samples(options *o, const char *s) {
+  int v;
+  if (!parse_int_range(NULL, "--samples", s, 1,
+                       SAMPLES_MAX_GRID * SAMPLES_MAX_GRID, &v))
+    return false;
+  int n = 1;
+  while (n * n < v) n++;
+  if (n * n != v) {
+    char msg[96];
+    snprintf(msg, sizeof msg, "%d (%dx%d)", n * n, n, n);
+    warn(NULL, "--samples %s is not a square number; taking %s", s, msg);
+  }
+  o->sample_grid = n;
   return true;
 }
 
@@ -186,7 +280,10 @@ static bool parse_switch(options *o, const char *arg, const origin *at) {
   char c1 = s[0] ? (char)toupper((unsigned char)s[1]) : 0;
   const char *v1 = s[0] ? s + 1 : s, *v2 = s[0] && s[1] ? s + 2 : v1;
   if (c0 == 'W' && c1 == 'T') return parse_int(at, "+WT", v2, 1, &o->threads);
-  if (c0 == 'A' && c1 == 'M') return parse_int(at, "+AM", v2, 1, &o->aa_method);
+  if (c0 == 'A' && c1 == 'M')
+    return parse_int_range(at, "+AM", v2, 1, 2, &o->aa_method);
+  if (c0 == 'A' && c1 == 'G')
+    return parse_aa_gamma(at, "+AG", v2, &o->aa_gamma);
   if (c0 == 'M' && c1 == 'V') {
     warn(at, "+MV is ignored: use #version in the scene%s%s", "", "");
     return true;
@@ -203,11 +300,15 @@ static bool parse_switch(options *o, const char *arg, const origin *at) {
   case 'L': add_lib_path(o, v1); return true;
   case 'A':
     o->antialias = on;
-    return *v1 ? parse_double(at, "+A", v1, &o->aa_threshold) : true;
-  case 'R': return parse_int(at, "+R", v1, 1, &o->aa_depth);
+    return *v1 ? parse_threshold(at, on ? "+A" : "-A", v1, &o->aa_threshold)
+               : true;
+  case 'R':
+    if (isalpha((unsigned char)c1)) break; /* +RP, +RS, +RF...: not depth */
+    return parse_int_range(at, "+R", v1, AA_MIN_DEPTH, AA_MAX_DEPTH,
+                           &o->aa_depth);
   case 'J':
     o->jitter = on;
-    return *v1 ? parse_double(at, "+J", v1, &o->jitter_amount) : true;
+    return *v1 ? parse_jitter_amount(o, at, on ? "+J" : "-J", v1) : true;
   case 'F': return set_file_type(o, at, v1, on);
   case 'V': o->stats = on; return true;
   case 'D':
@@ -241,6 +342,7 @@ typedef enum ini_key {
   INI_AA_METHOD,
   INI_JITTER,
   INI_JITTER_AMOUNT,
+  INI_AA_GAMMA,
   INI_LIBRARY_PATH,
   INI_FILE_TYPE,
   INI_TO_FILE,
@@ -264,6 +366,7 @@ static const struct {
     {"Sampling_Method", INI_AA_METHOD},
     {"Jitter", INI_JITTER},
     {"Jitter_Amount", INI_JITTER_AMOUNT},
+    {"Antialias_Gamma", INI_AA_GAMMA},
     {"Library_Path", INI_LIBRARY_PATH},
     {"Output_File_Type", INI_FILE_TYPE},
     {"Output_to_File", INI_TO_FILE},
@@ -280,7 +383,6 @@ static const struct {
     {"File_Gamma", INI_IGNORED},
     {"Bits_Per_Color", INI_IGNORED},
     {"Render_Block_Size", INI_IGNORED},
-    {"Antialias_Gamma", INI_IGNORED},
     {"Test_Abort", INI_IGNORED},
     {"Test_Abort_Count", INI_IGNORED},
     {"All_Console", INI_IGNORED},
@@ -315,14 +417,18 @@ static bool ini_option(options *o, const char *key, char *value,
     case INI_HEIGHT: return parse_int(at, "Height", value, 1, &o->height);
     case INI_ANTIALIAS: o->antialias = parse_bool(value); return true;
     case INI_AA_THRESHOLD:
-      return parse_double(at, "Antialias_Threshold", value, &o->aa_threshold);
+      return parse_threshold(at, "Antialias_Threshold", value,
+                             &o->aa_threshold);
     case INI_AA_DEPTH:
-      return parse_int(at, "Antialias_Depth", value, 1, &o->aa_depth);
+      return parse_int_range(at, "Antialias_Depth", value, AA_MIN_DEPTH,
+                             AA_MAX_DEPTH, &o->aa_depth);
     case INI_AA_METHOD:
-      return parse_int(at, "Sampling_Method", value, 1, &o->aa_method);
+      return parse_int_range(at, "Sampling_Method", value, 1, 2, &o->aa_method);
     case INI_JITTER: o->jitter = parse_bool(value); return true;
     case INI_JITTER_AMOUNT:
-      return parse_double(at, "Jitter_Amount", value, &o->jitter_amount);
+      return parse_jitter_amount(o, at, "Jitter_Amount", value);
+    case INI_AA_GAMMA:
+      return parse_aa_gamma(at, "Antialias_Gamma", value, &o->aa_gamma);
     case INI_LIBRARY_PATH: add_lib_path(o, value); return true;
     case INI_FILE_TYPE: return set_file_type(o, at, value, o->file_output);
     case INI_TO_FILE: o->file_output = parse_bool(value); return true;
@@ -428,8 +534,8 @@ static int long_option(options *o, int argc, char **argv, int i) {
   const char *eq = strchr(arg, '=');
   size_t n = eq ? (size_t)(eq - arg) : strlen(arg);
   static const char *const with_value[] = {
-      "output",  "width",    "height", "include-path",
-      "threads", "max-loop", "declare",  "io-path"};
+      "output",   "width",   "height",  "include-path", "threads",
+      "max-loop", "declare", "io-path", "samples"};
   bool needs = false;
   for (size_t k = 0; k < sizeof with_value / sizeof *with_value; k++)
     if (strlen(with_value[k]) == n && !strncmp(arg, with_value[k], n))
@@ -464,6 +570,8 @@ static int long_option(options *o, int argc, char **argv, int i) {
     add_path(&o->io_paths, &o->n_io_paths, value);
   else if (IS("threads"))
     ok = parse_int(NULL, "--threads", value, 1, &o->threads);
+  else if (IS("samples"))
+    ok = parse_samples(o, value);
   else if (IS("declare"))
     ok = add_declare(o, NULL, value);
   else if (IS("max-loop")) {
@@ -527,7 +635,18 @@ void options_usage(FILE *out) {
       "  +O<file>        output PNG (Output_File_Name)\n"
       "  +W<n> +H<n>     image width and height (Width, Height); default "
       "800x600\n"
-      "  +A[<t>] -A      anti-aliasing on, with threshold t (Antialias)\n"
+      "  +A[<t>] -A      anti-aliasing on (threshold t, default 0.3) or off\n"
+      "                  (Antialias, Antialias_Threshold)\n"
+      "  +AM<n>          sampling method (Sampling_Method): 1 resamples "
+      "pixels\n"
+      "                  that differ from their left or upper neighbour on an\n"
+      "                  n x n grid; 2 subdivides pixels from their corners\n"
+      "  +R<n>           anti-aliasing depth 1..9, default 3 "
+      "(Antialias_Depth)\n"
+      "  +J[<a>] -J      jitter samples (amount a, 0..1, default 1) or not\n"
+      "                  (Jitter, Jitter_Amount); the same image on every run\n"
+      "  +AG<g>          gamma of the colour comparison, default 2.5\n"
+      "                  (Antialias_Gamma)\n"
       "  +L<path>        add an include folder (Library_Path); repeatable\n"
       "  +WT<n>          worker threads (Work_Threads); default one per core\n"
       "  +V -V           print statistics (Verbose)\n"
@@ -537,7 +656,13 @@ void options_usage(FILE *out) {
       "\n"
       "GNU options:\n"
       "  --output FILE          --width N      --height N\n"
-      "  --include-path DIR     --threads N    --declare N=V\n"      "  --io-path DIR          let #fopen use files in DIR too (repeatable)\n"
+      "  --include-path DIR     --threads N    --declare N=V\n"
+      "  --samples N            N samples per pixel on a jittered square grid\n"
+      "                         with a box filter, for reference images; N is\n"
+      "                         rounded up to a square (10 takes 16); "
+      "replaces\n"
+      "                         +A\n"
+      "  --io-path DIR          let #fopen use files in DIR too (repeatable)\n"
       "  --quiet                no progress, no warnings\n"
       "  --stats                parse, build and render times; rays and tests\n"
       "  --parse-only           check the scene and exit\n"

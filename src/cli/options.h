@@ -15,11 +15,19 @@ typedef struct options {
   char *output;
   int width, height;
   int threads;
+  /* anti-aliasing as POV-Ray 3.7 reads it: +A[t] Antialias
+   * Antialias_Threshold (0..1), +AM Sampling_Method (1 or 2), +R
+   * Antialias_Depth (1..9), +J[amount] Jitter Jitter_Amount (0..1], +AG
+   * Antialias_Gamma */
   bool antialias;
   double aa_threshold;
   int aa_method, aa_depth;
   bool jitter;
   double jitter_amount;
+  double aa_gamma;
+  /* --samples N: n for n x n samples per pixel (N rounded up to n*n);
+   * 0 without */
+  int sample_grid;
   char **lib_paths;
   int n_lib_paths;
   /* more folders #fopen may use (--io-path) */

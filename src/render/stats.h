@@ -9,8 +9,17 @@
 
 #include "shapes/shape.h"
 
+/* camera:      the primary rays of the one-sample image: pixel centres
+ *              (with sampling method 1 also the centres just outside the
+ *              image's top row and left column, which edge pixels are
+ *              compared with), or method 2's pixel corners;
+ * supersample: every further primary ray anti-aliasing traces (POV-Ray's
+ *              "Samples" count); with --samples N, all N rays of a pixel.
+ * A render without anti-aliasing traces exactly width * height camera
+ * rays and no supersamples. */
 #define RAY_KINDS(X)                                                           \
   X(CAMERA, "camera")                                                          \
+  X(SUPERSAMPLE, "supersample")                                                \
   X(SHADOW, "shadow")                                                          \
   X(REFLECTED, "reflected")                                                    \
   X(REFRACTED, "refracted")                                                    \

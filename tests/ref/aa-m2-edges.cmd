@@ -1,0 +1,2 @@
+# made by tests/regen-refs in tests/scenes with POV-Ray 3.7.0.10
+povray -D -J  +W160 +H120 +A0.3 +AM2 +R3 -J +FN +O../ref/aa-m2-edges.png aa-m2-edges.pov
