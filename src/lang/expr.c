@@ -542,15 +542,11 @@ static value call_string(lang *L, int fn, srcloc at, ast **argv, int argc) {
     if (n < 2) n = 2;
     if (n > 5) n = 5;
     const value *v = &argv[1]->v[0];
-    if (v->kind != VAL_FLOAT && v->dim > n) {
-      diag_error(at, "vstr(%d, ...): the vector has %d components", n, v->dim);
-      return string_result(L, "");
-    }
     double c[5] = {0};
     if (v->kind == VAL_FLOAT)
       c[0] = v->u.v[0]; /* POV-Ray: a float fills the first component only */
-    else
-      value_components(v, n, c);
+    else                /* and a longer vector gives its first n */
+      value_components(v, v->dim > n ? v->dim : n, c);
     const vstring *sep = argv[2]->v[0].u.str;
     int len = value_to_int(argv[3]->v[0].u.v[0]),
         prec = value_to_int(argv[4]->v[0].u.v[0]);
