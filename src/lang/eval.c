@@ -35,6 +35,10 @@ typedef struct intern_table {
   uint64_t *hash;
   size_t n, cap;
   const void *last; /* the last canonical entity returned */
+  /* the last one returned of each of a few sizes (one kind of entity
+     each, mostly), checked before hashing */
+  const void *recent[8];
+  size_t recent_size[8];
 } intern_table;
 
 /* Hash of n bytes, eight at a time (the entities are arrays of doubles
@@ -60,6 +64,11 @@ static const void *intern(lang *L, const void *p, size_t size) {
   intern_table *t = L->interned;
   /* the same canonical entity again (a default finish, say) */
   if (t && p == t->last) return p;
+  /* the same contents as the last one of its size (a loop's objects
+     often share a texture): no hashing */
+  size_t r = (size >> 3) & 7;
+  if (t && t->recent_size[r] == size && memcmp(t->recent[r], p, size) == 0)
+    return t->last = t->recent[r];
   if (!t) t = L->interned = xcalloc(1, sizeof *t);
   if (2 * (t->n + 1) > t->cap) {
     size_t cap = t->cap ? t->cap * 2 : 1024;
@@ -81,13 +90,15 @@ static const void *intern(lang *L, const void *p, size_t size) {
   uint64_t h = hash_bytes(p, size, 1469598103934665603ULL ^ size);
   size_t j = h & (t->cap - 1);
   for (; t->slot[j]; j = (j + 1) & (t->cap - 1))
-    if (t->hash[j] == h && memcmp(t->slot[j], p, size) == 0)
-      return t->last = t->slot[j];
-  p = arena_dup(L->mem, p, size);
-  t->slot[j] = p;
-  t->hash[j] = h;
-  t->n++;
-  return t->last = p;
+    if (t->hash[j] == h && memcmp(t->slot[j], p, size) == 0) break;
+  if (!t->slot[j]) {
+    t->slot[j] = arena_dup(L->mem, p, size);
+    t->hash[j] = h;
+    t->n++;
+  }
+  t->recent[r] = t->slot[j];
+  t->recent_size[r] = size;
+  return t->last = t->slot[j];
 }
 
 void eval_intern_free(lang *L) {

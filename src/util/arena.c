@@ -58,13 +58,34 @@ char *xstrdup(const char *s) {
   return memcpy(xmalloc(n), s, n);
 }
 
+/* Blocks grow with the arena, to a quarter of what it holds (at most
+ * ARENA_BLOCK_MAX): a scene arena of a million objects then takes a few
+ * dozen blocks, and those of MEM_HUGE_MIN bytes or more are backed by
+ * huge pages, which saves most of the page faults of filling it. */
+#define ARENA_BLOCK_MAX ((size_t)64 << 20)
+
+static size_t block_size(const arena *a, size_t size) {
+  size_t bs = a->total / 4;
+  if (bs > ARENA_BLOCK_MAX) bs = ARENA_BLOCK_MAX;
+  if (bs < ARENA_BLOCK_BYTES) bs = ARENA_BLOCK_BYTES;
+  if (bs >= MEM_HUGE_MIN)
+    bs = (bs + MEM_HUGE_MIN - 1) & ~(size_t)(MEM_HUGE_MIN - 1);
+  return size > bs ? size : bs;
+}
+
 void *arena_alloc(arena *a, size_t size) {
   size = (size + ARENA_ALIGN - 1) & ~(size_t)(ARENA_ALIGN - 1);
   arena_block *b = a->head;
   if (!b || b->size - b->used < size) {
-    size_t bs = size > ARENA_BLOCK_BYTES ? size : ARENA_BLOCK_BYTES;
-    b = malloc(sizeof *b + bs);
-    if (!b) out_of_memory(bs);
+    size_t bs = block_size(a, size);
+    if (a->spare && bs == ARENA_BLOCK_BYTES) {
+      b = a->spare;
+      a->spare = NULL;
+    } else {
+      b = malloc(sizeof *b + bs);
+      if (!b) out_of_memory(bs);
+      if (bs >= MEM_HUGE_MIN) mem_advise_huge(b, sizeof *b + bs);
+    }
     b->prev = a->head;
     b->size = bs;
     b->used = 0;
@@ -118,7 +139,10 @@ void arena_release(arena *a, arena_mark m) {
   while (a->head && a->head != m.block) {
     arena_block *prev = a->head->prev;
     a->total -= a->head->used;
-    free(a->head);
+    if (!a->spare && a->head->size == ARENA_BLOCK_BYTES)
+      a->spare = a->head;
+    else
+      free(a->head);
     a->head = prev;
   }
   if (a->head) {
@@ -130,5 +154,7 @@ void arena_release(arena *a, arena_mark m) {
 void arena_free(arena *a) {
   arena_mark none = {NULL, 0, NULL};
   arena_release(a, none);
+  free(a->spare);
+  a->spare = NULL;
   a->total = 0;
 }
