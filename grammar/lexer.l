@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "lang/lex.h"
+#include "lang/source.h"
 #include "lang/diag.h"
 #include "lang/srcfile.h"
 #include "lang/symtab.h"
@@ -145,16 +146,19 @@ static void number(struct lex_state *s, const char *text, uint32_t off) {
   emit_packed(s, NUMBER, aux, off);
 }
 
-/* A vector of literal numbers after a comma, <1, -2.5, 3>, is one token
- * (VECTOR_LIT), decoded from the text when delivered: the bulk lists of a
- * mesh2 are mostly such vectors, and one token instead of seven keeps a
- * million-triangle mesh2's tokens at a quarter of the size.  After a
- * comma a '<' always opens a vector (a comparison needs an operand before
- * it); anywhere else the '<' is an ordinary token and the rest is lexed
- * again (false). */
+/* A vector of literal numbers, <1, -2.5, 3>, is one token (VECTOR_LIT),
+ * decoded from the text when delivered: the bulk lists of a mesh2 are
+ * mostly such vectors, and one token instead of seven keeps a
+ * million-triangle mesh2's tokens at a quarter of the size (and a
+ * translate <1, 2, 3> in a loop costs the parser one token).  A '<' opens
+ * a vector wherever the token before it cannot end an operand (after a
+ * comma, a keyword such as rgb or translate, '=', '(' or '{'), since a
+ * comparison needs an operand before it; after an operand (a number, an
+ * identifier, ')', x...) the '<' is an ordinary token and the rest is
+ * lexed again (false). */
 static bool vector_literal(struct lex_state *s, uint32_t off) {
   srcfile *f = s->file;
-  if (f->n_tok == 0 || tok_kind(f->kind[f->n_tok - 1]) != ',') {
+  if (f->n_tok > 0 && source_ends_operand(tok_kind(f->kind[f->n_tok - 1]))) {
     emit(s, '<', off);
     return false;
   }

@@ -82,14 +82,33 @@ static void numbers_and_names_decoded_once(void **state) {
 static void keywords_and_punctuation(void **state) {
   (void)state;
   srcfile *f =
-      srcfile_from_string("t.pov", "sphere { <0, 1.5e2>, .5 } // done\n");
-  const int want[] = {K_SPHERE, '{', '<', NUMBER, ',',
-                      NUMBER,   '>', ',', NUMBER, '}'};
-  expect_kinds(f, want, 10);
+      srcfile_from_string("t.pov", "sphere { <0, 1.5e2 * 2>, .5 } // done\n");
+  const int want[] = {K_SPHERE, '{',    '<', NUMBER, ',',    NUMBER,
+                      '*',      NUMBER, '>', ',',    NUMBER, '}'};
+  expect_kinds(f, want, 12);
   assert_true(f->lexed_ok);
   assert_int_equal(f->pos[3], 10); /* "0" */
   assert_true(lex_number(f->text + f->pos[5], NULL) == 150);
-  assert_true(lex_number(f->text + f->pos[8], NULL) == 0.5);
+  assert_true(lex_number(f->text + f->pos[10], NULL) == 0.5);
+}
+
+/* A vector of literal numbers is one token wherever '<' cannot be a
+ * comparison: after a comma, a keyword, '=', '(' or '{'; after an
+ * operand ('A', '2', ')', 'x') the '<' compares. */
+static void literal_vectors(void **state) {
+  (void)state;
+  srcfile *f = srcfile_from_string(
+      "t.pov", "translate <1, -2, 3> = <1, 2> (<1,2,3,4,5>) {<0, 0>} , <1, 2>"
+               " A <1, 2> 2 <3, 4> ) <1, 2> x <1, 2>");
+  const int want[] = {
+      K_TRANSLATE, VECTOR_LIT, '=',        VECTOR_LIT, '(',    VECTOR_LIT,
+      ')',         '{',        VECTOR_LIT, '}',        ',',    VECTOR_LIT,
+      IDENT,       '<',        NUMBER,     ',',        NUMBER, '>',
+      NUMBER,      '<',        NUMBER,     ',',        NUMBER, '>',
+      ')',         '<',        NUMBER,     ',',        NUMBER, '>',
+      K_X,         '<',        NUMBER,     ',',        NUMBER, '>'};
+  expect_kinds(f, want, (int)(sizeof want / sizeof *want));
+  assert_true(f->lexed_ok);
 }
 
 static void british_spelling_and_identifiers(void **state) {
@@ -178,6 +197,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test_setup_teardown(keywords_and_punctuation, setup,
                                       teardown),
+      cmocka_unit_test_setup_teardown(literal_vectors, setup, teardown),
       cmocka_unit_test_setup_teardown(british_spelling_and_identifiers, setup,
                                       teardown),
       cmocka_unit_test_setup_teardown(directives_and_operators, setup,
