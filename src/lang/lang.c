@@ -13,6 +13,7 @@
 #include "lang/fileio.h"
 #include "lang/srcfile.h"
 #include "lang/symtab.h"
+#include "lang/xcache.h"
 #include "parser.h"
 
 /* The parse runs on a thread of its own with a large stack: nested
@@ -104,6 +105,7 @@ static void run(parse_job *job) {
     if (L.files[i]->fp) fclose(L.files[i]->fp);
   free(L.files);
   source_free(&L);
+  xc_reset(&L);
   symtab_reset();
   expr_random_reset();
   arena_free(&L.ast_mem);

@@ -137,6 +137,8 @@ typedef struct lang {
   int last_tok, prev_tok;
   srcloc last_loc, prev_loc;
   sym_id last_tok_sym, prev_tok_sym, cur_tok_sym;
+  /* directive expressions compiled so far (xcache.h) */
+  struct xcache *xc;
   /* the array element last delivered as UNDEFINED_ELEM, for messages */
   char undefined_elem[128];
 } lang;

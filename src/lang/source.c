@@ -14,6 +14,7 @@
 #include "lang/fileio.h"
 #include "lang/lang.h"
 #include "lang/lex.h"
+#include "lang/xcache.h"
 #include "parser.h"
 
 /* ---- Frames ---------------------------------------------------------- */
@@ -139,10 +140,28 @@ static int raw_next(lang *L, srcloc *at) {
   return tok_kind(f->file->kind[f->pos++]);
 }
 
-static sym_id ident_at(srcloc at) {
+sym_id source_ident_at(srcloc at) {
   srcfile *f = srcfile_get(at.file);
   const char *p = f->text + at.off;
   return sym_intern(p, lex_ident_len(p));
+}
+
+double source_number(const srcfile *f, uint32_t i) {
+  uint32_t a = tok_aux(f->kind[i]);
+  return a & TOK_INT ? (double)(a & ~(uint32_t)TOK_INT)
+         : a         ? f->nums[a - 1]
+                     : lex_number(f->text + f->pos[i], NULL);
+}
+
+/* The value of a directive's expression: compiled (xcache.h) when it can
+ * be, else by a nested parse. */
+static bool nested_value(lang *L, int start, value *v, int *term) {
+  switch (xc_eval(L, start, v, term)) {
+  case XC_DONE: return true;
+  case XC_FAIL: return false;
+  case XC_NO: break;
+  }
+  return lang_parse_nested(L, start, v, term);
 }
 
 /* Reads the identifier a directive names; reports what it found
@@ -151,7 +170,9 @@ static bool expect_ident(lang *L, const char *directive, sym_id *out,
                          srcloc *at) {
   int k = raw_next(L, at);
   if (k == IDENT) {
-    *out = ident_at(*at);
+    frame *f = top(L);
+    uint32_t a = tok_aux(f->file->kind[f->pos - 1]);
+    *out = a ? a - 1 : source_ident_at(*at);
     return true;
   }
   if (k >= FIRST_KEYWORD_TOKEN && k <= LAST_KEYWORD_TOKEN)
@@ -200,7 +221,7 @@ static bool parse_condition(lang *L, srcloc at, bool *truth) {
     L->aborted = true;
     return false;
   }
-  if (!lang_parse_nested(L, START_COND, &v, NULL)) return false;
+  if (!nested_value(L, START_COND, &v, NULL)) return false;
   if (v.kind != VAL_FLOAT) {
     diag_error(at, "a condition must be a float, not a %s",
                value_kind_name((value_kind)v.kind));
@@ -219,9 +240,31 @@ typedef enum skip_mode { SKIP_TO_END, SKIP_TO_ELSE, SKIP_TO_CLAUSE } skip_mode;
  * divides the block opened at `opened`, counting nested block directives
  * but never braces.  Returns the directive that stopped it (consumed), or
  * 0 when the frame ended first (reported). */
+static int scan_block(frame *f, skip_mode mode);
+
 static int skip_block(lang *L, srcloc opened, const char *what,
                       skip_mode mode) {
   frame *f = top(L);
+  uint32_t from = f->pos, after;
+  int stop;
+  if (xc_skip_known(L, f->file, from, (int)mode, &after, &stop) &&
+      after <= f->end) {
+    f->pos = after;
+    return stop;
+  }
+  stop = scan_block(f, mode);
+  if (stop) {
+    xc_skip_learn(L, f->file, from, (int)mode, f->pos, stop);
+    return stop;
+  }
+  diag_error(opened, "%s has no matching #end", what);
+  L->aborted = true;
+  return 0;
+}
+
+/* skip_block's scan: the directive that stopped it, or 0 at the end of
+ * the frame. */
+static int scan_block(frame *f, skip_mode mode) {
   int depth = 0;
   while (f->pos < f->end) {
     int k = tok_kind(f->file->kind[f->pos++]);
@@ -249,8 +292,6 @@ static int skip_block(lang *L, srcloc opened, const char *what,
       break;
     }
   }
-  diag_error(opened, "%s has no matching #end", what);
-  L->aborted = true;
   return 0;
 }
 
@@ -364,7 +405,7 @@ static void do_for(lang *L, srcloc at) {
   if (!expect_ident(L, "#for", &s, &nat)) return;
   if (!expect_raw(L, ',', "',' after the loop variable")) return;
   value r;
-  if (!lang_parse_nested(L, START_FOR, &r, NULL)) return;
+  if (!nested_value(L, START_FOR, &r, NULL)) return;
   double start = r.u.v[0], end = r.u.v[1], step = r.dim > 2 ? r.u.v[2] : 1;
   if (step == 0) {
     diag_error(at, "#for with a step of 0 would never end");
@@ -440,7 +481,7 @@ static bool parse_float_in_parens(lang *L, srcloc at, double *v) {
     return false;
   }
   value r;
-  if (!lang_parse_nested(L, START_COND, &r, NULL)) return false;
+  if (!nested_value(L, START_COND, &r, NULL)) return false;
   *v = expr_get_float(L, &r, at, "the value");
   return true;
 }
@@ -461,7 +502,7 @@ static bool clause_matches(lang *L, int kind, srcloc at, double tested,
     L->aborted = true;
     return false;
   }
-  if (!lang_parse_nested(L, START_RANGE, &r, NULL)) return false;
+  if (!nested_value(L, START_RANGE, &r, NULL)) return false;
   *ok = true;
   return r.u.v[0] <= tested && tested <= r.u.v[1];
 }
@@ -569,7 +610,7 @@ static bool array_index(lang *L, const varray *a, sym_id name, srcloc at,
     top(L)->pos++;
     srcloc iat = source_here(L);
     value v;
-    if (!lang_parse_nested(L, START_INDEX, &v, NULL)) return false;
+    if (!nested_value(L, START_INDEX, &v, NULL)) return false;
     double i = expr_get_float(L, &v, iat, "an array index");
     if (!(i >= 0 && i < a->dims[d])) {
       diag_error(iat,
@@ -635,7 +676,7 @@ static void declare_element(lang *L, sym_id s, srcloc nat) {
   if (!expect_raw(L, '=', "'=' after the array element")) return;
   value v;
   int frame = L->src.n_frames;
-  if (!lang_parse_nested(L, START_DECL, &v, NULL)) return;
+  if (!nested_value(L, START_DECL, &v, NULL)) return;
   if (!declare_layers(L, &v, frame)) return;
   skip_optional_semicolon(L, &v, frame);
   if (v.kind == VAL_NONE) return;
@@ -690,7 +731,7 @@ static void do_declare(lang *L, bool local, srcloc at) {
   /* the scope the #local is read in: a value that a macro gives ends
      inside the macro's own scope */
   uint32_t level = scope_level();
-  if (!lang_parse_nested(L, START_DECL, &v, NULL)) return;
+  if (!nested_value(L, START_DECL, &v, NULL)) return;
   if (!declare_layers(L, &v, frame)) return;
   skip_optional_semicolon(L, &v, frame);
   if (v.kind == VAL_NONE) return;
@@ -863,7 +904,7 @@ static void do_read(lang *L, srcloc at) {
   srcloc hat;
   vfile *f = file_of(L, "#read", &hat);
   if (!f) return;
-  sym_id handle = ident_at(hat);
+  sym_id handle = source_ident_at(hat);
   if (f->mode != VFILE_READ) {
     diag_error(hat, "#read: %s was opened for writing", sym_name(handle));
     L->aborted = true;
@@ -940,7 +981,7 @@ static void do_write(lang *L, srcloc at) {
   if (!f) return;
   if (f->mode == VFILE_READ) {
     diag_error(hat, "#write: %s was opened for reading",
-               sym_name(ident_at(hat)));
+               sym_name(source_ident_at(hat)));
     L->aborted = true;
     return;
   }
@@ -1116,7 +1157,7 @@ static bool parse_macro_arg(lang *L, macro_arg *a, int *term) {
   if (raw_peek(L, 0) == IDENT && (next == ',' || next == ')')) {
     srcloc at;
     raw_next(L, &at);
-    binding *b = sym_lookup(ident_at(at));
+    binding *b = sym_lookup(source_ident_at(at));
     if (b && b->val.kind != VAL_MACRO) {
       a->ref = b;
       a->val = b->val;
@@ -1127,7 +1168,7 @@ static bool parse_macro_arg(lang *L, macro_arg *a, int *term) {
     top(L)->pos--;
   }
   a->ref = NULL;
-  return lang_parse_nested(L, START_ARG, &a->val, term);
+  return nested_value(L, START_ARG, &a->val, term);
 }
 
 static void call_macro(lang *L, const macro_def *m, srcloc at) {
@@ -1138,7 +1179,10 @@ static void call_macro(lang *L, const macro_def *m, srcloc at) {
     return;
   }
   top(L)->pos++;
-  macro_arg *args = xcalloc((size_t)(m->n_params + 1), sizeof *args);
+  /* most macros take a few arguments: those need no allocation */
+  macro_arg few[8];
+  macro_arg *args =
+      m->n_params < 8 ? few : xcalloc((size_t)(m->n_params + 1), sizeof *args);
   int n = 0;
   if (raw_peek(L, 0) == ')') {
     top(L)->pos++;
@@ -1147,7 +1191,7 @@ static void call_macro(lang *L, const macro_def *m, srcloc at) {
       macro_arg a;
       int term;
       if (!parse_macro_arg(L, &a, &term)) {
-        free(args);
+        if (args != few) free(args);
         return;
       }
       if (n < m->n_params) args[n] = a;
@@ -1163,7 +1207,7 @@ static void call_macro(lang *L, const macro_def *m, srcloc at) {
     diag_error(at, "macro %s takes %d argument%s, not %d", sym_name(m->name),
                m->n_params, m->n_params == 1 ? "" : "s", n);
     diag_note(m->loc, "%s is defined here", sym_name(m->name));
-    free(args);
+    if (args != few) free(args);
     L->aborted = true;
     return;
   }
@@ -1172,7 +1216,7 @@ static void call_macro(lang *L, const macro_def *m, srcloc at) {
                "macros nested more than %d deep (runaway recursion in "
                "%s?)",
                LANG_MAX_MACRO_DEPTH, sym_name(m->name));
-    free(args);
+    if (args != few) free(args);
     L->aborted = true;
     return;
   }
@@ -1183,7 +1227,7 @@ static void call_macro(lang *L, const macro_def *m, srcloc at) {
                "more than %ld macro calls (a recursion that branches, in "
                "%s?); raise the limit with --max-calls",
                call_limit, sym_name(m->name));
-    free(args);
+    if (args != few) free(args);
     L->aborted = true;
     return;
   }
@@ -1202,7 +1246,7 @@ static void call_macro(lang *L, const macro_def *m, srcloc at) {
     else
       sym_local(m->params[i], args[i].val, at);
   }
-  free(args);
+  if (args != few) free(args);
 }
 
 /* ---- Function bodies ------------------------------------------------- */
@@ -1236,7 +1280,7 @@ static bool bind_param(lang *L, fn_ctx *c, int kind, srcloc at, int index) {
   }
   value v = value_float(index);
   v.kind = VAL_FNPARAM;
-  sym_local(ident_at(at), v, at);
+  sym_local(source_ident_at(at), v, at);
   return true;
 }
 
@@ -1290,7 +1334,7 @@ static void bind_loop_variable(lang *L) {
   srcloc at = loc_of(f, f->pos + 1);
   value v = value_float(c->n_locals++);
   v.kind = VAL_FNPARAM;
-  sym_local(ident_at(at), v, at);
+  sym_local(source_ident_at(at), v, at);
 }
 
 static void track_function_braces(lang *L, int kind) {
@@ -1488,7 +1532,7 @@ static int vector_components(const srcfile *f, uint32_t off, double c[5]) {
   return n;
 }
 
-static value vector_literal(const srcfile *f, uint32_t off) {
+value source_vector_literal(const srcfile *f, uint32_t off) {
   double c[5];
   int n = vector_components(f, off, c);
   return value_vector(n, c);
@@ -1710,18 +1754,14 @@ static int next_token(lang *L, YYSTYPE *lval, srcloc *loc) {
     case '}':
       if (L->n_open_braces) L->n_open_braces--;
       return kind;
-    case NUMBER: {
-      uint32_t a = tok_aux(word);
-      lval->num = a & TOK_INT ? (double)(a & ~(uint32_t)TOK_INT)
-                  : a         ? f->file->nums[a - 1]
-                              : lex_number(f->file->text + loc->off, NULL);
-      return NUMBER;
-    }
-    case VECTOR_LIT: lval->val = vector_literal(f->file, loc->off); return kind;
+    case NUMBER: lval->num = source_number(f->file, i); return NUMBER;
+    case VECTOR_LIT:
+      lval->val = source_vector_literal(f->file, loc->off);
+      return kind;
     case STRING: return deliver_string(L, f->file, *loc, lval);
     case IDENT: {
       uint32_t a = tok_aux(word);
-      sym_id sym = a ? a - 1 : ident_at(*loc);
+      sym_id sym = a ? a - 1 : source_ident_at(*loc);
       L->last_ident = sym;
       L->cur_tok_sym = sym;
       binding *b = sym_lookup(sym);

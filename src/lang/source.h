@@ -99,5 +99,11 @@ void source_settle(struct lang *L);
  * the parser would have and returns the vector's components in c (2 to
  * 5 of them), its place in *at; 0 (nothing taken) otherwise. */
 int source_take_vector(struct lang *L, double c[5], srcloc *at);
+/* Decoding of cached tokens, as they are delivered: the symbol of the
+ * identifier at `at`, the value of the number token i of f, the vector
+ * of the literal-vector token at byte offset off of f. */
+sym_id source_ident_at(srcloc at);
+double source_number(const srcfile *f, uint32_t i);
+struct value source_vector_literal(const srcfile *f, uint32_t off);
 
 #endif
