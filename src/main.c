@@ -121,7 +121,8 @@ static int render_and_write(const options *o, scene *s, const char *out,
                        .accel = o->accel == 1   ? WORLD_GRID
                                 : o->accel == 2 ? WORLD_NONE
                                                 : WORLD_BVH,
-                       .first_hit = o->first_hit};
+                       .first_hit = o->first_hit,
+                       .aabb_only = o->aabb_only};
   render_stats st;
   render_times rt;
   render_scene(s, &ro, &fb, &st, &rt);

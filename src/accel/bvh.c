@@ -389,8 +389,61 @@ bvh_node *bvh_build_boxes(bvh_box *boxes, uint32_t *order, uint32_t n,
   return bd.nodes;
 }
 
-void bvh_build(bvh *b, const object *const *objs, const bbox *boxes,
-               uint32_t n) {
+/* The volumes of the objects of one leaf, chosen against the leaf's
+ * area (bound_choose), appended to the arrays of b. */
+static void choose_leaf(bvh *b, const bvh_node *leaf, const bbox *boxes,
+                        const uint32_t *order, uint32_t *cap_s, uint32_t *cap_o,
+                        uint32_t *n_s, uint32_t *n_o) {
+  bvh_box nb;
+  memcpy(nb.lo, leaf->lo, sizeof nb.lo);
+  memcpy(nb.hi, leaf->hi, sizeof nb.hi);
+  double area = box_area(&nb);
+  for (uint32_t i = leaf->first; i < leaf->first + leaf->count; i++) {
+    bound_set s;
+    const object *o = b->objs[i];
+    bound_candidates(o, &boxes[order[i]], &s);
+    bound_kind k = bound_choose(o, &s, area);
+    b->n_by_kind[k]++;
+    if (k == BOUND_SPHERE) {
+      if (*n_s == *cap_s)
+        *cap_s = *cap_s ? 2 * *cap_s : 64,
+        b->spheres = xrealloc(b->spheres, *cap_s * sizeof *b->spheres);
+      b->spheres[*n_s] = s.sphere;
+      b->volume[i] = (*n_s)++ << 2 | BOUND_SPHERE;
+    } else if (k == BOUND_OBB) {
+      if (*n_o == *cap_o)
+        *cap_o = *cap_o ? 2 * *cap_o : 64,
+        b->obbs = xrealloc(b->obbs, *cap_o * sizeof *b->obbs);
+      b->obbs[*n_o] = s.obb;
+      b->volume[i] = (*n_o)++ << 2 | BOUND_OBB;
+    } else {
+      b->volume[i] = BOUND_AABB;
+    }
+  }
+}
+
+/* Every leaf's volumes, walking down from the root (the node array has
+ * unused stretches, bvh_build_boxes); none at all when no object gets
+ * one. */
+static void choose_volumes(bvh *b, const bbox *boxes, const uint32_t *order) {
+  uint32_t cap_s = 0, cap_o = 0, n_s = 0, n_o = 0;
+  uint32_t stack[BVH_STACK], sp = 0;
+  b->volume = xmalloc(b->n_objs * sizeof *b->volume);
+  stack[sp++] = 0;
+  while (sp) {
+    const bvh_node *node = &b->nodes[stack[--sp]];
+    if (node->count) {
+      choose_leaf(b, node, boxes, order, &cap_s, &cap_o, &n_s, &n_o);
+      continue;
+    }
+    stack[sp++] = node->first;
+    stack[sp++] = node->first + 1;
+  }
+  if (n_s + n_o == 0) free(b->volume), b->volume = NULL;
+}
+
+static void build_objects(bvh *b, const object *const *objs, const bbox *boxes,
+                          uint32_t n, bool volumes) {
   memset(b, 0, sizeof *b);
   if (n == 0) return;
   bvh_box *fb = xmalloc(n * sizeof *fb);
@@ -400,13 +453,30 @@ void bvh_build(bvh *b, const object *const *objs, const bbox *boxes,
   b->objs = xmalloc(n * sizeof *b->objs);
   for (uint32_t i = 0; i < n; i++) b->objs[i] = objs[order[i]];
   b->n_objs = n;
+  if (volumes)
+    choose_volumes(b, boxes, order);
+  else
+    b->n_by_kind[BOUND_AABB] = n;
   free(fb);
   free(order);
+}
+
+void bvh_build(bvh *b, const object *const *objs, const bbox *boxes,
+               uint32_t n) {
+  build_objects(b, objs, boxes, n, true);
+}
+
+void bvh_build_boxes_only(bvh *b, const object *const *objs, const bbox *boxes,
+                          uint32_t n) {
+  build_objects(b, objs, boxes, n, false);
 }
 
 void bvh_free(bvh *b) {
   free(b->nodes);
   free(b->objs);
+  free(b->volume);
+  free(b->spheres);
+  free(b->obbs);
   memset(b, 0, sizeof *b);
 }
 
@@ -525,7 +595,29 @@ typedef struct object_leaf {
   uint32_t skip;
   hit *h;
   bool found;
+  uint64_t volume_tests, volume_misses; /* added to the statistics once */
 } object_leaf;
+
+/* Can the ray meet object i's own bounding volume (true for objects
+ * bounded by their box alone, which the traversal has tested)? */
+static inline bool meets_volume(object_leaf *c, uint32_t i, double limit) {
+  uint32_t v = c->b->volume ? c->b->volume[i] : BOUND_AABB;
+  bool meets;
+  switch (BVH_VOLUME_KIND(v)) {
+  case BOUND_SPHERE:
+    meets = bound_sphere_meets(&c->b->spheres[BVH_VOLUME_INDEX(v)], c->r,
+                               c->tmin, limit);
+    break;
+  case BOUND_OBB:
+    meets =
+        bound_obb_meets(&c->b->obbs[BVH_VOLUME_INDEX(v)], c->r, c->tmin, limit);
+    break;
+  default: return true;
+  }
+  c->volume_tests++;
+  c->volume_misses += !meets;
+  return meets;
+}
 
 static bool leaf_objects(void *ctx, uint32_t first, uint32_t count,
                          double *tmax) {
@@ -537,6 +629,7 @@ static bool leaf_objects(void *ctx, uint32_t first, uint32_t count,
     if (o->flags & c->skip) continue;
     /* a hit at exactly the best distance may still win the tie */
     double limit = c->found ? nextafter(c->h->t, INFINITY) : *tmax;
+    if (!meets_volume(c, i, limit)) continue;
     if (object_intersect(o, c->r, c->tmin, limit, &tmp) &&
         hit_before(&tmp, o, c->found ? c->h : NULL)) {
       tmp.top_id = o->id;
@@ -551,6 +644,11 @@ static bool leaf_objects(void *ctx, uint32_t first, uint32_t count,
 bool bvh_intersect(const bvh *b, const ray *r, double tmin, double tmax,
                    uint32_t skip, hit *h) {
   if (!b->n_nodes) return false;
-  object_leaf c = {b, r, tmin, skip, h, false};
-  return bvh_traverse(b->nodes, r, tmin, tmax, leaf_objects, &c);
+  object_leaf c = {b, r, tmin, skip, h, false, 0, 0};
+  bool found = bvh_traverse(b->nodes, r, tmin, tmax, leaf_objects, &c);
+  if (stats_current && c.volume_tests) {
+    stats_current->volume_tests += c.volume_tests;
+    stats_current->volume_misses += c.volume_misses;
+  }
+  return found;
 }

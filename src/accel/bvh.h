@@ -13,6 +13,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "accel/bound.h"
 #include "math/bbox.h"
 #include "shapes/shape.h"
 
@@ -61,11 +62,26 @@ typedef struct bvh {
   uint32_t n_nodes;
   const object **objs;
   uint32_t n_objs;
+  /* per object, in the order of objs: the volume tested before it
+   * (BVH_VOLUME_KIND: a bound_kind; BVH_VOLUME_INDEX: its place in
+   * spheres or obbs); NULL when every object is bounded by its box only */
+  uint32_t *volume;
+  bound_sphere *spheres;
+  bound_obb *obbs;
+  /* objects by the kind of volume chosen for them (for --stats) */
+  uint32_t n_by_kind[BOUND_KIND_COUNT];
 } bvh;
 
-/* Builds over n objects with their world boxes. */
+#define BVH_VOLUME_KIND(v)  ((v)&3u)
+#define BVH_VOLUME_INDEX(v) ((v) >> 2)
+
+/* Builds over n objects with their world boxes, choosing for each the
+ * bounding volume tested before it (accel/bound.h); bvh_build_boxes_only
+ * bounds every object by its box alone (--aabb-only, for measuring). */
 void bvh_build(bvh *b, const object *const *objs, const bbox *boxes,
                uint32_t n);
+void bvh_build_boxes_only(bvh *b, const object *const *objs, const bbox *boxes,
+                          uint32_t n);
 void bvh_free(bvh *b);
 
 /* Nearest hit with tmin < t < tmax, ignoring objects with any of the

@@ -597,6 +597,8 @@ static int long_option(options *o, int argc, char **argv, int i) {
     o->parse_only = true;
   else if (IS("first-hit"))
     o->first_hit = true;
+  else if (IS("aabb-only"))
+    o->aabb_only = true;
   else if (IS("dump-ast"))
     o->dump_ast = true;
   else if (IS("help"))
@@ -688,6 +690,9 @@ void options_usage(FILE *out) {
       "                         every object (to measure the others)\n"
       "  --first-hit            test camera rays only against the objects\n"
       "                         whose boxes cover their part of the image\n"
+      "  --aabb-only            bound each object by its box alone, without\n"
+      "                         the sphere or oriented box chosen for it (to\n"
+      "                         measure them)\n"
       "  --quiet                no progress, no warnings\n"
       "  --stats                parse, build and render times; rays and tests\n"
       "  --parse-only           check the scene and exit\n"

@@ -44,6 +44,8 @@ typedef struct options {
   /* --accel: 0 the bounding hierarchy, 1 a uniform grid, 2 none */
   int accel;
   bool first_hit; /* --first-hit: a first-hit buffer for camera rays */
+  /* --aabb-only: objects bounded by their boxes alone (accel/bound.h) */
+  bool aabb_only;
 } options;
 
 /* Outcome of reading the command line. */

@@ -603,13 +603,18 @@ bool render_scene(scene *s, const render_options *o, framebuf *fb,
                   render_stats *stats, render_times *times) {
   double t0 = render_clock();
   world w;
-  world_build_with(
-      &w, s, &(world_setup){o->accel, o->first_hit, fb->width, fb->height});
+  world_build_with(&w, s,
+                   &(world_setup){o->accel, o->first_hit, fb->width, fb->height,
+                                  o->aabb_only});
   tracer tr;
   tracer_init(&tr, &w, o->aa.method != RENDER_ONE_SAMPLE);
   scene_sampler ss = {&tr, &s->cam, fb->width, fb->height};
   double t1 = render_clock();
   render_frame(trace_sample, &ss, o, working_gamma(s), fb, stats);
+  if (stats) {
+    stats->sphere_bounded = w.tree.n_by_kind[BOUND_SPHERE];
+    stats->obb_bounded = w.tree.n_by_kind[BOUND_OBB];
+  }
   world_free(&w);
   if (times) {
     times->prepare = t1 - t0;

@@ -48,6 +48,7 @@ typedef struct render_options {
   render_aa aa;
   world_accel accel; /* 0: the bounding hierarchy */
   bool first_hit;    /* a first-hit buffer for camera rays */
+  bool aabb_only;    /* no bounding spheres or oriented boxes (bvh.h) */
 } render_options;
 
 /* No anti-aliasing, and POV-Ray's values for the rest (+A0.3 +R3 +J1

@@ -16,6 +16,8 @@ void stats_add(render_stats *sum, const render_stats *part) {
     sum->hits[i] += part->hits[i];
   }
   sum->bbox_tests += part->bbox_tests;
+  sum->volume_tests += part->volume_tests;
+  sum->volume_misses += part->volume_misses;
   if (part->max_level > sum->max_level) sum->max_level = part->max_level;
 }
 
@@ -38,4 +40,12 @@ void stats_print(FILE *out, const render_stats *s) {
   }
   fprintf(out, "  %-12s %14llu\n", "Bounding box",
           (unsigned long long)s->bbox_tests);
+  if (s->sphere_bounded || s->obb_bounded)
+    fprintf(out,
+            "  %-12s %14llu %13llu missed (%llu objects in spheres, %llu "
+            "in oriented boxes)\n",
+            "Object bound", (unsigned long long)s->volume_tests,
+            (unsigned long long)s->volume_misses,
+            (unsigned long long)s->sphere_bounded,
+            (unsigned long long)s->obb_bounded);
 }

@@ -36,6 +36,12 @@ typedef struct render_stats {
   uint64_t rays[RAY_KIND_COUNT];
   uint64_t tests[SHAPE_KIND_COUNT], hits[SHAPE_KIND_COUNT];
   uint64_t bbox_tests;
+  /* the objects' own bounding volumes (accel/bound.h) tested, and how
+   * many of those tests spared the object's */
+  uint64_t volume_tests, volume_misses;
+  /* objects bounded by a sphere and by an oriented box (set once, by
+   * render_scene) */
+  uint64_t sphere_bounded, obb_bounded;
   uint64_t max_level;
 } render_stats;
 

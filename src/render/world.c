@@ -67,7 +67,7 @@ static void flatten(flat *f, arena *mem, object *o) {
 #define FIRST_HIT_TILE 8
 
 void world_build(world *w, scene *s) {
-  world_build_with(w, s, &(world_setup){WORLD_BVH, false, 0, 0});
+  world_build_with(w, s, &(world_setup){WORLD_BVH, false, 0, 0, false});
 }
 
 void world_build_with(world *w, scene *s, const world_setup *how) {
@@ -84,6 +84,8 @@ void world_build_with(world *w, scene *s, const world_setup *how) {
     w->bounded = f.objs;
     w->n_bounded = f.n;
     f.objs = NULL;
+  } else if (how->aabb_only) {
+    bvh_build_boxes_only(&w->tree, f.objs, f.boxes, f.n);
   } else {
     bvh_build(&w->tree, f.objs, f.boxes, f.n);
   }

@@ -43,6 +43,9 @@ typedef struct world_setup {
   world_accel accel;
   bool first_hit;
   int width, height;
+  /* WORLD_BVH: every object bounded by its box alone, not by the sphere
+   * or oriented box chosen for it (for measuring them) */
+  bool aabb_only;
 } world_setup;
 
 /* Prepares s for rendering (caches CSG boxes in its objects), with the

@@ -135,7 +135,7 @@ static bool box_uv(const object *o, vec3 p, const hit *h, double *u,
   return true;
 }
 
-const shape_extras box_extras = {NULL, NULL, box_uv};
+const shape_extras box_extras = {.uv = box_uv};
 
 object *box_new(arena *a, vec3 c1, vec3 c2) {
   box *b = ARENA_NEW(a, box);

@@ -170,6 +170,38 @@ const shape_ops cylinder_ops = {SHAPE_CYLINDER, cone_intersect, cone_all_hits,
                                 cone_inside,    cone_normal,    cone_bounds,
                                 cone_absorb,    cone_copy};
 
+/* The ball around the middle of the axis that reaches the rims of both
+ * ends. */
+static void cone_sphere(const object *o, vec3 *centre, double *radius) {
+  const cone *c = o->shape;
+  double big = fmax(fabs(c->r1), fabs(c->r2)), half = c->len / 2;
+  *centre = v3_madd(c->base, c->axis, half);
+  *radius = sqrt(half * half + big * big);
+}
+
+/* The box along the axis, as wide as the wider end: for a cylinder on a
+ * diagonal much tighter than its box in object space (which is world
+ * space: cones keep their ends in world coordinates). */
+static void cone_frame(const object *o, shape_frame *f) {
+  const cone *c = o->shape;
+  vec3 a = c->axis;
+  /* a unit vector across the axis, from the axis's smallest component */
+  vec3 e = fabs(a.x) <= fabs(a.y) && fabs(a.x) <= fabs(a.z) ? v3(1, 0, 0)
+           : fabs(a.y) <= fabs(a.z)                         ? v3(0, 1, 0)
+                                                            : v3(0, 0, 1);
+  f->axis[0] = a;
+  f->axis[1] = v3_norm(v3_cross(a, e));
+  f->axis[2] = v3_cross(a, f->axis[1]);
+  double big = fmax(fabs(c->r1), fabs(c->r2));
+  for (int i = 0; i < 3; i++) {
+    double m = v3_dot(f->axis[i], c->base);
+    f->lo[i] = i ? m - big : m;
+    f->hi[i] = i ? m + big : m + c->len;
+  }
+}
+
+const shape_extras cone_extras = {.sphere = cone_sphere, .frame = cone_frame};
+
 /* The caller has checked that base and cap differ. */
 object *cone_new(arena *a, vec3 base, double r1, vec3 cap, double r2,
                  bool cylinder) {

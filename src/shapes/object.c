@@ -15,9 +15,10 @@ const char *const shape_kind_names[SHAPE_KIND_COUNT] = {
 };
 
 static const shape_extras *const extras[SHAPE_KIND_COUNT] = {
-    [SHAPE_MESH] = &mesh_extras, [SHAPE_SPHERE] = &sphere_extras,
-    [SHAPE_BOX] = &box_extras,   [SHAPE_TORUS] = &torus_extras,
-    [SHAPE_OVUS] = &ovus_extras,
+    [SHAPE_MESH] = &mesh_extras,     [SHAPE_SPHERE] = &sphere_extras,
+    [SHAPE_BOX] = &box_extras,       [SHAPE_TORUS] = &torus_extras,
+    [SHAPE_OVUS] = &ovus_extras,     [SHAPE_CONE] = &cone_extras,
+    [SHAPE_CYLINDER] = &cone_extras,
 };
 
 const shape_extras *shape_extras_of(shape_kind k) {

@@ -226,7 +226,7 @@ static bool ovus_uv(const object *o, vec3 p, const hit *h, double *u,
   return true;
 }
 
-const shape_extras ovus_extras = {NULL, NULL, ovus_uv};
+const shape_extras ovus_extras = {.uv = ovus_uv};
 
 object *ovus_new(arena *a, double bottom, double top) {
   ovus *o = ARENA_NEW(a, ovus);

@@ -84,6 +84,13 @@ typedef struct shape_ops {
   void *(*copy)(arena *a, const void *shape);
 } shape_ops;
 
+/* An oriented box: the points q with lo[i] <= axis[i] . q <= hi[i] for
+ * the three orthonormal axes. */
+typedef struct shape_frame {
+  vec3 axis[3];
+  double lo[3], hi[3];
+} shape_frame;
+
 /* Operations only a few kinds have, kept out of shape_ops so that the
  * common table stays as it is; shape_extras_of finds them by kind (the
  * table is in object.c). */
@@ -102,10 +109,18 @@ typedef struct shape_extras {
    * uv_mapping; false where there are none.  NULL: the shape has no uv
    * (textures using uv_mapping then see the point (0, 0, 0)). */
   bool (*uv)(const object *o, vec3 p, const hit *h, double *u, double *v);
+  /* A sphere in object space that contains every hit the shape reports,
+   * tighter than the one around its box (accel/bound.c).  NULL: the
+   * sphere around the box. */
+  void (*sphere)(const object *o, vec3 *centre, double *radius);
+  /* An oriented box in object space that contains every hit, for shapes
+   * whose box in object space is loose (a cylinder along a diagonal).
+   * NULL: the object-space box. */
+  void (*frame)(const object *o, shape_frame *f);
 } shape_extras;
 
 extern const shape_extras mesh_extras, sphere_extras, box_extras, torus_extras,
-    ovus_extras;
+    ovus_extras, cone_extras;
 /* The extras of a kind, NULL for most. */
 const shape_extras *shape_extras_of(shape_kind k);
 

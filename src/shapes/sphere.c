@@ -119,7 +119,14 @@ static bool sphere_uv(const object *o, vec3 p, const hit *h, double *u,
   return true;
 }
 
-const shape_extras sphere_extras = {NULL, NULL, sphere_uv};
+/* The sphere is its own bounding sphere. */
+static void sphere_sphere(const object *o, vec3 *centre, double *radius) {
+  const sphere *s = o->shape;
+  *centre = s->c;
+  *radius = fabs(s->r);
+}
+
+const shape_extras sphere_extras = {.uv = sphere_uv, .sphere = sphere_sphere};
 
 const shape_ops sphere_ops = {SHAPE_SPHERE,  sphere_intersect, sphere_all_hits,
                               sphere_inside, sphere_normal,    sphere_bounds,
