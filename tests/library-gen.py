@@ -130,17 +130,31 @@ def opaque_map(r, mean, sd, gain, layout, t=0.0):
         "[%.3f rgb %s]" % (p, fmt(c)) for p, c in out)
 
 
-def cloud_map(colour, sd, gain, t):
-    """Soft clouds: bozo's values gather about 0.5, where the clouds let
-    about t of the light through; thicker below, clear towards 1."""
-    t = min(max(t, 0.0), 1.0)
-    a = 1.2 * gain
-    c1 = [colour[i] - a * sd[i] for i in range(3)]
-    c2 = [colour[i] + a * sd[i] for i in range(3)]
-    ents = [(0.0, c2, max(0.0, 2 * t - 1)), (0.5, colour, t), (0.8, c1, min(1.0, t + 0.5 * (1 - t))),
-            (1.0, c1, 1.0)]
+# Half the width, in bozo's values, of the soft edge of a cloud.
+CLOUD_EDGE = 0.15
+
+
+def cloud_map(p):
+    """Clouds that let light through: a cloud of one colour over the low
+    share s of bozo's values (by the area, QUANTILES), as opaque as the
+    share let through allows (a1), and clear or nearly so over the rest
+    (a0), with a soft edge between.  On black the cloud shows k c a, so
+    the spread over the mean is that of the opacity, sqrt((1 - s) / s)
+    for a1 over s and 0 elsewhere: s = 1 / (1 + (gain spread / mean)^2)."""
+    t = clip(p["tt"])
+    cover = 1.0 - t
+    ratios = [p["sd"][i] / p["mean"][i] for i in range(3) if p["mean"][i] > 0.002]
+    g = max(ratios or [0.0]) * p["gain"]
+    share = min(max(1.0 / (1.0 + g * g), 0.02), 0.98)
+    a1 = min(1.0, cover / share)
+    a0 = clip((cover - a1 * share) / (1.0 - share))
+    c = [p["pig"][i] for i in range(3)]
+    check_level(p["name"], 0.0, c)
+    x = value_at("clouds", share)
+    lo, hi = clip(x - CLOUD_EDGE), clip(x + CLOUD_EDGE)
+    ents = [(0.0, 1.0 - a1), (lo, 1.0 - a1), (hi, 1.0 - a0), (1.0, 1.0 - a0)]
     return "color_map { %s }" % " ".join(
-        "[%.3f %s]" % (p, rgbt(c, tt)) for p, c, tt in ents)
+        "[%.3f %s]" % (pos, rgbt(c, tt)) for pos, tt in ents)
 
 
 def clear_map(colour, sd, gain, t, soft):
@@ -167,7 +181,7 @@ def clear_map(colour, sd, gain, t, soft):
 
 
 # Pattern of each family: our choice of pattern, turbulence and scale.
-def pattern(fam, r):
+def pattern(fam, r, contrast=False, puffs=False):
     if fam == "wood":
         s = r(0.06, 0.16)
         return ("wood turbulence <%.3f, %.3f, %.3f> octaves %d scale <%.3f, %.3f, 1> rotate <%.1f, %.1f, 0>"
@@ -181,14 +195,19 @@ def pattern(fam, r):
     if fam == "agate":
         return "agate agate_turb %.2f scale %.2f" % (r(0.4, 0.8), r(0.5, 0.9))
     if fam == "crackle":
-        return "crackle turbulence %.2f scale %.2f" % (r(0.1, 0.4), r(0.4, 0.8))
+        # thin bright cracks (the contrast layout) on finer cells, so that
+        # the sample square holds enough of them for a steady share
+        lo, hi = (0.25, 0.35) if contrast else (0.4, 0.8)
+        return "crackle turbulence %.2f scale %.2f" % (r(0.1, 0.4), r(lo, hi))
     if fam == "bolt":
         return "marble turbulence %.2f octaves 6 scale %.2f" % (r(0.4, 0.8), r(0.6, 1.2))
     if fam == "stars":
         return "granite scale %.3f" % r(0.3, 0.6)
     if fam == "clouds":
+        # puffs (clouds over less than half of a sky) are smaller
+        f = 0.5 if puffs else 1.0
         return "bozo turbulence %.2f scale <%.2f, %.2f, %.2f>" % (
-            r(0.5, 0.9), r(0.6, 1.0), r(0.3, 0.5), r(0.6, 1.0))
+            r(0.5, 0.9), f * r(0.3, 0.45), f * r(0.2, 0.3), f * r(0.3, 0.45))
     raise ValueError(fam)
 
 
@@ -207,7 +226,8 @@ LAYOUT = {
 
 
 # Where the spread is as large as the mean (bright veins or grains on a
-# dark ground) the ground is the free colour and a narrow band the light.
+# dark ground) the ground is the free colour and a narrow band the light
+# (the families of CONTRAST_FAMILIES use the contrast layout instead).
 SPARSE = [(0, "X"), (0.55, "X"), (0.7, "L"), (0.85, "X"), (1, "X")]
 
 
@@ -216,6 +236,207 @@ def layout_for(fam, mean, sd):
     if ratio > 0.8:
         return SPARSE
     return LAYOUT.get(fam, LAYOUT["wood"])
+
+
+# Families whose high-contrast names (the spread as large as most of the
+# mean: a ground with veins, grains or cracks) get the contrast layout.
+CONTRAST_FAMILIES = ("wood", "granite", "stone", "marble", "agate", "crackle", "clouds")
+# The spread over the mean (linear) above which a name is high-contrast.
+CONTRAST_RATIO = 0.7
+# Half the width of the ramp between two levels of the contrast layout.
+CONTRAST_RAMP = 0.025
+
+
+# The pattern values below which 0, 5, 10 ... 100 per cent of a large
+# area lies, measured on scry's renders of each pattern (60 x 60 units,
+# 600 x 600 pixels) with turbulence as our definitions use it: the
+# contrast layout places a share of the area by these.  Wood and marble
+# (triangle waves) spread their values evenly.
+QUANTILES = {
+    "granite": (0.008, 0.159, 0.195, 0.223, 0.246, 0.270, 0.292, 0.314, 0.332, 0.356, 0.376,
+                0.397, 0.423, 0.445, 0.474, 0.503, 0.533, 0.578, 0.624, 0.687, 0.973),
+    "crackle": (0.000, 0.012, 0.025, 0.038, 0.051, 0.067, 0.082, 0.098, 0.114, 0.130, 0.150,
+                0.171, 0.191, 0.216, 0.242, 0.275, 0.309, 0.352, 0.407, 0.491, 0.982),
+    "agate": (0.000, 0.010, 0.030, 0.054, 0.084, 0.120, 0.159, 0.202, 0.250, 0.301, 0.356,
+              0.413, 0.474, 0.539, 0.610, 0.680, 0.753, 0.831, 0.905, 0.973, 1.000),
+}
+# bozo, turbulence 0.7 (the clouds' range gives the same within 0.01)
+QUANTILES["clouds"] = (0.043, 0.310, 0.353, 0.380, 0.404, 0.424, 0.443, 0.459, 0.475, 0.490, 0.506,
+                       0.522, 0.537, 0.553, 0.569, 0.588, 0.608, 0.631, 0.659, 0.702, 1.000)
+QUANTILES["stone"] = QUANTILES["granite"]
+
+
+def value_at(fam, share):
+    """The pattern value below which share of the area lies."""
+    q = QUANTILES.get(fam)
+    if q is None:
+        return clip(share)
+    x = clip(share) * (len(q) - 1)
+    i = min(int(x), len(q) - 2)
+    return q[i] + (q[i + 1] - q[i]) * (x - i)
+
+
+def contrast_ratios(p):
+    """Each channel's spread over its mean (linear, as measured)."""
+    return [p["sd"][i] / p["mean"][i] if p["mean"][i] > 0.01 else 0.0
+            for i in range(3)]
+
+
+def is_contrast(fam, p):
+    return fam in CONTRAST_FAMILIES and max(contrast_ratios(p)) > CONTRAST_RATIO
+
+
+def is_puffs(fam, p):
+    """A high-contrast sky whose clouds cover less than half of it (the
+    share of the contrast layout, without the gain)."""
+    if fam != "clouds" or p["t"] > 0.04 or not is_contrast(fam, p):
+        return False
+    return min(1.0 / (1.0 + x * x) for x in contrast_ratios(p) if x > 0) < 0.5
+
+
+# The dark level of the contrast layout, a share of the mean: cracks
+# are lines on a dim ground, other veins and grains lie on black.
+CONTRAST_FLOOR = {"crackle": 0.3}
+
+
+def contrast_levels(fam, p, vmax):
+    """The contrast layout in light as shown on black: each channel is
+    dark (D, the floor's share d of the mean m) or lit at a level V over a
+    share b of the pattern, which gives mean b V + (1 - b) D and spread
+    sqrt(b (1 - b)) (V - D) = (1 - d) m sqrt((1 - b) / b), so that b =
+    1 / (1 + (spread / mean / (1 - d))^2), the spread's gain stretching
+    that ratio.  V may not pass vmax, the most light a colour of at most
+    1 gives under the finish: where it would, V is vmax and b and D
+    follow from the mean and the stretched spread (r = spread / (V - m),
+    b = r^2 / (1 + r^2), D = (m - b V) / (1 - b)), so that no level
+    clips.  The channels keep one b where they share one (a hue keeps its
+    hue).  Returns [(b, V, b0, D)] per channel, V and D in light (0..1)
+    before the finish, b0 the share without the gain."""
+    d = CONTRAST_FLOOR.get(fam, 0.0)
+    out = []
+    for i in range(3):
+        m = max(p["mean"][i] + p["off"][i], 0.0)
+        if p["mean"][i] < 0.002 or m <= 0:
+            out.append((0.0, 0.0, 0.0, 0.0))
+            continue
+        ratio = p["sd"][i] / p["mean"][i] / (1.0 - d)
+        g = ratio * p["gain"]
+        b = max(1.0 / (1.0 + g * g), 0.01)
+        out.append((b, m * (1.0 - (1.0 - b) * d) / b, 1.0 / (1.0 + ratio * ratio), d * m))
+    # a group of channels lit over one share: its brightest channel over
+    # vmax is solved at vmax, the others scaled with it by their means
+    for i in range(3):
+        b, v, b0, _ = out[i]
+        group = [j for j in range(3) if out[j][1] > 0 and abs(out[j][0] - b) < 1e-6]
+        if v <= vmax or max(out[j][1] for j in group) > v:
+            continue
+        m = max(p["mean"][i] + p["off"][i], 0.0)
+        r = p["sd"][i] * p["gain"] / (vmax - m) if vmax > m else 1e6
+        nb = max(r * r / (1.0 + r * r), m / vmax if vmax > m else 1.0)
+        nd = max((m - nb * vmax) / (1.0 - nb), 0.0) if nb < 1.0 else 0.0
+        for j in group:
+            f = max(p["mean"][j] + p["off"][j], 0.0) / m
+            out[j] = (nb, vmax * f, out[j][2], nd * f)
+    return out
+
+
+def contrast_vmax(p):
+    """The most light a contrast level may ask for: what a colour of 1
+    gives under the sample's lighting, the default finish's for a pigment
+    or a colour map, the brightest finish of texture_finish (ambient 1,
+    with its margin) for a texture."""
+    if p["kind"] == "texture":
+        if family(p["name"]) in ("clouds", "bolt", "stars"):
+            return 1.0  # their finish is ambient 1 diffuse 0
+        return 0.95 * (1.0 + 0.6 * COS45)
+    return 0.1 + 0.6 * COS45
+
+
+class Clipped(Exception):
+    pass
+
+
+def check_level(name, x, c):
+    """A colour of a generated map must be one a colour can hold: fmt and
+    rgbt would clip it silently, and a clipped level turns a hue grey
+    while the statistics may still pass (P_WoodGrain19B once did)."""
+    if max(c) > 1.0 + 1e-3:
+        raise Clipped("%s: the map's colour at %.3f, <%s>, is over 1 and would clip"
+                      % (name, x, ", ".join("%.3f" % v for v in c)))
+
+
+def contrast_map(fam, p, k):
+    """Our layout for high-contrast names: the channels lit over much of
+    the pattern (a ground) run from one end of the map, those lit over
+    little of it (veins) from the other, so that veins lie in the dark
+    between grounds; crackle has its veins at its edges (value 0).  Over
+    the lit part the layer is as opaque as the share let through allows,
+    outside it clear as far as that share needs.  k is the finish's
+    lighting factor."""
+    levels = contrast_levels(fam, p, contrast_vmax(p))
+    t = clip(p["t"] + p["toff"])
+    veins_low = fam == "crackle"
+    # a colour map is sampled evenly (tests/library-sample.awk)
+    dist = None if p["kind"] == "color_map" else fam
+    w = CONTRAST_RAMP
+
+    def span(b, ground):
+        """The lit interval of a channel's pattern values, as [lo, hi]."""
+        if b <= 0:
+            return (0.0, 0.0)
+        at_low = ground != veins_low
+        return (0.0, value_at(dist, b)) if at_low else (value_at(dist, 1.0 - b), 1.0)
+
+    # A channel much sparser than the densest is a vein; when all are
+    # sparse, all are (by the measured shares, so that the calibration's
+    # gain never turns a ground into a vein).
+    b_max = max(b0 for _, _, b0, _ in levels)
+    spans = [span(b, b0 >= 0.5 or (b_max >= 0.5 and b0 >= 0.5 * b_max))
+             for b, _, b0, _ in levels]
+    lit_low = max([hi for lo, hi in spans if lo == 0.0 and hi > lo] or [0.0])
+    lit_high = min([lo for lo, hi in spans if hi == 1.0 and lo > 0.0] or [1.0])
+    # the share of the area lit: the widest span at each end
+    lows = [b for (lo, hi), (b, _, _, _) in zip(spans, levels) if lo == 0.0 and hi > lo]
+    highs = [b for (lo, hi), (b, _, _, _) in zip(spans, levels) if hi == 1.0 and lo > 0.0]
+    lit = min(1.0, max(lows or [0.0]) + max(highs or [0.0]))
+    cover = 1.0 - t
+    # opacity over the lit part (a1) and outside it (a0)
+    peak = max([v for _, v, _, _ in levels] + [1e-6]) / k
+    a1 = min(1.0, cover / lit) if lit > 0 else 0.0
+    a1 = max(a1, min(1.0, peak))
+    a0 = clip((cover - a1 * lit) / (1.0 - lit)) if lit < 1.0 else 0.0
+
+    def ramp(x, lo, hi):
+        """1 inside [lo, hi], 0 outside, with ramps of width 2 w at inner
+        boundaries."""
+        if hi <= lo:
+            return 0.0
+        w = min(CONTRAST_RAMP, 0.3 * (hi - lo))  # thin veins keep a core
+        up = 1.0 if lo <= 0.0 else clip((x - (lo - w)) / (2 * w))
+        down = 1.0 if hi >= 1.0 else clip(((hi + w) - x) / (2 * w))
+        return min(up, down)
+
+    cuts = {0.0, 1.0}
+    for lo, hi in spans + [(0.0, lit_low), (lit_high, 1.0)]:
+        for x in (lo, hi):
+            if 0.0 < x < 1.0 and hi > lo:
+                ww = min(w, 0.3 * (hi - lo))
+                cuts.update((clip(x - ww), clip(x + ww)))
+    ents = []
+    for x in sorted(cuts):
+        a = a0 + (a1 - a0) * max(ramp(x, 0.0, lit_low), ramp(x, lit_high, 1.0))
+        c = [(dk + (v - dk) * ramp(x, lo, hi)) / k / a if a > 0 else 0.0
+             for (lo, hi), (_, v, _, dk) in zip(spans, levels)]
+        check_level(p["name"], x, c)
+        ents.append((round(x, 3), c, 1.0 - a))
+    # of entries at one place (ramps that meet), the first and the last
+    ents = [e for i, e in enumerate(ents)
+            if not (0 < i < len(ents) - 1 and ents[i - 1][0] == e[0] == ents[i + 1][0])]
+    if t > 0.04:
+        return "color_map { %s }" % " ".join(
+            "[%.3f %s]" % (x, rgbt(c, tt)) for x, c, tt in ents)
+    return "color_map { %s }" % " ".join(
+        "[%.3f rgb %s]" % (x, fmt(c)) for x, c, _ in ents)
 
 
 def colour_map(fam, r, p):
@@ -232,7 +453,9 @@ def colour_map(fam, r, p):
         return ("color_map { [0 rgb 0] [%.3f rgb 0] [%.3f rgb %s] [%.3f rgb 0] [1 rgb 0] }"
                 % (lo, lo + w, fmt(c), lo + 2 * w))
     if t > 0.04 and fam == "clouds":
-        return cloud_map(mean, sd, gain, t)
+        return cloud_map(p)
+    if is_contrast(fam, p):
+        return contrast_map(fam, p, p["k"])
     if t > 0.04:
         # a layer that lets about t of the light through all over, for the
         # layer under it to show
@@ -246,6 +469,7 @@ def prepare(p, k):
     t = clip(p["t"] + p["toff"])
     cover = max(1 - p["t"], 0.02)
     p["tt"] = t
+    p["k"] = k
     p["pig"] = [(p["mean"][i] + p["off"][i]) / cover / k for i in range(3)]
     p["pigsd"] = [p["sd"][i] / cover / k for i in range(3)]
     for i in range(3):
@@ -270,6 +494,8 @@ def texture_finish(fam, p):
         return 1.0, "finish { ambient 1 diffuse 0 }"
     cover = max(1 - p["t"], 0.02)
     need = max((p["mean"][i] + p["off"][i] + 1.2 * p["sd"][i]) / cover for i in range(3))
+    if is_contrast(fam, p):
+        need = max(v for _, v, _, _ in contrast_levels(fam, p, contrast_vmax(p)))
     k = 0.1 + 0.6 * COS45
     amb = 0.1
     if need > 0.95 * k:
@@ -301,11 +527,12 @@ def define(p):
         else:
             k = 0.1 + 0.6 * COS45
         prepare(p, k)
-        return "#declare %s = pigment { %s %s }" % (name, pattern(fam, r), colour_map(fam, r, p))
+        return "#declare %s = pigment { %s %s }" % (
+            name, pattern(fam, r, is_contrast(fam, p), is_puffs(fam, p)), colour_map(fam, r, p))
     if kind == "texture":
         k, fin = texture_finish(fam, p)
         prepare(p, k)
-        body = "pigment { %s %s } %s" % (pattern(fam, r), colour_map(fam, r, p), fin)
+        body = "pigment { %s %s } %s" % (pattern(fam, r, is_contrast(fam, p)), colour_map(fam, r, p), fin)
         layer2 = ""
         if fam == "wood" and p["t"] < 0.04:
             body += " normal { wood 0.04 scale <0.08, 0.08, 1> }"
@@ -324,7 +551,10 @@ def main():
     rows = read_palette()
     byfile = {}
     for p in rows:
-        d = define(p)
+        try:
+            d = define(p)
+        except Clipped as e:
+            sys.exit("library-gen.py: %s" % e)
         byfile.setdefault(p["file"], [])
         if d:
             byfile[p["file"]].append(d)

@@ -28,7 +28,7 @@ END {
   }
   rows = 0; m = 0
   for (i = 0; i < n; i++) if (kind[i] != "sky_sphere" && kind[i] != "object") { rows = int(m / COLS) + 1; m++ }
-  printf "camera { orthographic location <%d, %d, -10> look_at <%d, %d, 0> right %d * x up %d * y }\n", COLS / 2, -rows / 2, COLS / 2, -rows / 2, COLS, rows
+  printf "camera { orthographic location <%g, %g, -10> look_at <%g, %g, 0> right %d * x up %d * y }\n", COLS / 2, -rows / 2, COLS / 2, -rows / 2, COLS, rows
   print "light_source { <0, 100000, -100000> rgb 1 }"
   if (pass == "white") print "plane { z, 0.5 pigment { rgb 1 } finish { ambient 1 diffuse 0 } no_shadow }"
   m = 0
