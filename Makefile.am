@@ -44,7 +44,7 @@ libscry_a_SOURCES = \
 	src/lang/lex.c src/lang/lex.h src/lang/symtab.c src/lang/symtab.h \
 	src/lang/value.c src/lang/value.h src/lang/ast.c src/lang/ast.h \
 	src/lang/expr.c src/lang/expr.h src/lang/source.c src/lang/source.h \
-	src/lang/xcache.c src/lang/xcache.h \
+	src/lang/xcache.c src/lang/xcache.h src/lang/vspline.c src/lang/vspline.h \
 	src/lang/eval.c src/lang/eval.h src/lang/lang.c src/lang/lang.h \
 	src/lang/eval_mesh.c src/lang/eval_mesh.h \
 	src/lang/fn.c src/lang/fn.h src/lang/fnparse.c src/lang/fnparse.h \

@@ -112,12 +112,14 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
  * (colour_head: expr, rgb EXPR...) have the lowest precedence, OPT_COMMA,
  * so bison shifts the operator instead.
  *
- * Eleven conflicts are allowed, all from the optional comma between array
- * initialiser items, all resolved by shifting as POV-Ray reads them: after
- * a function identifier, '(' calls it (1); after a colour, `red`,
- * `green`, `blue`, `filter` or `transmit` goes on with that colour rather
- * than starting the next item (5 each for the two colour forms). */
-%expect 11
+ * Thirteen conflicts are allowed, all from optional commas, all resolved
+ * by shifting as POV-Ray reads them.  Between array initialiser items:
+ * after a function or a spline identifier, '(' calls it (2); after a
+ * colour, `red`, `green`, `blue`, `filter` or `transmit` goes on with that
+ * colour rather than starting the next item (5 each for the two colour
+ * forms).  Between a spline's items: after a spline identifier, '(' calls
+ * it (1). */
+%expect 13
 
 %union {
   double num;
@@ -161,6 +163,7 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
  * reading (and so running) the next directive. */
 %token ARRAY_END "end of the array's sizes"
 %token <val> FUNCTION_ID "function identifier"
+%token <val> SPLINE_ID "spline identifier"
 %token <val> FNPARAM_ID "function parameter"
 %token LE "<=" GE ">=" NE "!="
 
@@ -355,7 +358,9 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
 %token K_WHILE "while" K_WIDTH "width" K_WOOD "wood" K_WRINKLES "wrinkles"
 %token K_WRITE "write" K_X "x" K_Y "y" K_YES "yes" K_Z "z"
 
-%type <val> expr vector full
+%type <val> expr vector full spline_value
+%type <node> spline_item
+%type <list> spline_items
 %type <val> colour colour_head colour2 rgb_form kw_colour string opt_num
 %type <val> decl_value arg_value any_id array_value
 %type <list> array_dims array_init init_list
@@ -458,6 +463,7 @@ decl_value:
 | transform_block             { $$ = eval_transform_value(L, $1); }
 | array_value
 | function_value
+| spline_value
 | any_id                      { $$ = eval_copy_array(L, $1); }
 ;
 
@@ -478,6 +484,7 @@ arg_value:
 | transform_block             { $$ = eval_transform_value(L, $1); }
 | array_value
 | function_value
+| spline_value
 | any_id
 ;
 
@@ -517,6 +524,7 @@ any_id:
 | TRANSFORM_ID | CAMERA_ID | ARRAY_ID | FUNCTION_ID
 | NORMAL_ID | COLOUR_MAP_ID | PIGMENT_MAP_ID | NORMAL_MAP_ID
 | TEXTURE_MAP_ID | SLOPE_MAP_ID | MATERIAL_ID | SKY_SPHERE_ID | FOG_ID
+| SPLINE_ID
 ;
 
 /* ---- The scene ------------------------------------------------------- */
@@ -878,6 +886,10 @@ object_ref:
 light:
   K_LIGHT_SOURCE '{' expr opt_comma colour light_items '}'
     { $$ = ast_block(L, K_LIGHT_SOURCE, @1, 2, V2($3, $5), L2(@3, @5), $6); }
+/* a copy of a declared light, moved by the object modifiers after it
+ * (POV-Ray takes no light items there) */
+| K_LIGHT_SOURCE '{' OBJECT_ID object_mods '}'
+    { $$ = ast_block(L, K_LIGHT_SOURCE, @1, 1, V1($3), L1(@3), $4); }
 ;
 
 light_items:
@@ -1744,6 +1756,9 @@ expr:
 | const_kw                    { $$ = expr_constant(L, $1, @1); }
 | num_fn '(' args ')'         { $$ = expr_call(L, $1, @1, $3); }
 | FUNCTION_ID '(' args ')'    { $$ = fnp_call(L, $1, $3, @1); }
+| SPLINE_ID '(' full ')'      { $$ = expr_spline_at(L, $1, $3, 0, @3); }
+| SPLINE_ID '(' full ',' spline_kind ')'
+    { $$ = expr_spline_at(L, $1, $3, (int)$5, @3); }
 | K_DEFINED '(' defined_arg ')'  { $$ = value_float($3); }
 | K_DIMENSIONS '(' ARRAY_ID ')'  { $$ = value_float($3.u.arr->ndims); }
 | K_DIMENSION_SIZE '(' ARRAY_ID ',' expr ')'
@@ -1875,8 +1890,34 @@ arg:
  * list and bound the names, so the body's identifiers arrive as
  * FNPARAM_ID; x, y, z, u, v and t arrive as keywords and are looked up
  * among the parameters here. */
+/* spline { [KIND] [SPLINE] T, POINT [,] ... } (reference 3.3.1.11) */
+spline_value:
+  K_SPLINE '{' spline_items '}'  { $$ = expr_spline(L, @1, $3); }
+;
+
+spline_items:
+  %empty                      { $$ = ast_list_empty(); }
+| spline_items spline_item    { $$ = $2 ? ast_list_add($1, $2) : $1; }
+;
+
+spline_item:
+  spline_kind                 { $$ = ast_new(L, $1, @1, 0, NULL, NULL); }
+| SPLINE_ID                   { $$ = ast_new(L, AST_IDENT, @1, 1, V1($1), L1(@1)); }
+| expr %prec OPT_COMMA        { $$ = ast_new(L, AST_VALUE, @1, 1, V1($1), L1(@1)); }
+| ','                         { $$ = NULL; }
+;
+
+%type <num> spline_kind;
+spline_kind:
+  K_LINEAR_SPLINE { $$ = K_LINEAR_SPLINE; } | K_QUADRATIC_SPLINE { $$ = K_QUADRATIC_SPLINE; }
+| K_CUBIC_SPLINE { $$ = K_CUBIC_SPLINE; } | K_NATURAL_SPLINE { $$ = K_NATURAL_SPLINE; }
+;
+
 function_value:
   K_FUNCTION '{' fexpr '}'    { $$ = fnp_define(L, $3, @1); }
+/* a spline as a function of one parameter, giving its points */
+| K_FUNCTION '{' spline_value '}'  { $$ = expr_spline_function(L, $3, @1); }
+| K_FUNCTION '{' SPLINE_ID '}'  { $$ = expr_spline_function(L, $3, @1); }
 /* pattern functions: the pattern's value, or the pigment's colour */
 | K_FUNCTION '{' K_PATTERN '{' pigment_body '}' '}'
     { $$ = evtex_pattern_function(L, ast_block(L, K_PATTERN, @3, 0, NULL, NULL, $5), @1); }
@@ -1934,6 +1975,7 @@ f_prim:
 | K_Z { $$ = fnp_keyword(L, K_Z, @1); } | K_U { $$ = fnp_keyword(L, K_U, @1); }
 | K_V { $$ = fnp_keyword(L, K_V, @1); } | K_T { $$ = fnp_keyword(L, K_T, @1); }
 | const_kw2                   { $$ = fn_node_const(&L->ast_mem, $1, @1); }
+| scene_kw                    { $$ = fnp_constant(L, expr_constant(L, $1, @1), @1); }
 | '(' fexpr ')'               { $$ = $2; }
 | num_fn '(' f_args ')'       { $$ = fnp_builtin(L, $1, $3, @1); }
 | FUNCTION_ID '(' f_args ')'  { $$ = fnp_user_call(L, $1, $3, @1); }
@@ -1943,6 +1985,17 @@ f_prim:
     { $$ = fnp_loop(L, FN_SUM, (int)$3.u.v[0], $5, $7, $9, @1); }
 | K_PROD '(' FNPARAM_ID ',' fexpr ',' fexpr ',' fexpr ')'
     { $$ = fnp_loop(L, FN_PROD, (int)$3.u.v[0], $5, $7, $9, @1); }
+;
+
+/* values of the scene and the run, constant while a function runs */
+%type <num> scene_kw;
+scene_kw:
+  K_VERSION { $$ = K_VERSION; } | K_CLOCK { $$ = K_CLOCK; }
+| K_CLOCK_DELTA { $$ = K_CLOCK_DELTA; } | K_CLOCK_ON { $$ = K_CLOCK_ON; }
+| K_INITIAL_CLOCK { $$ = K_INITIAL_CLOCK; } | K_FINAL_CLOCK { $$ = K_FINAL_CLOCK; }
+| K_INITIAL_FRAME { $$ = K_INITIAL_FRAME; } | K_FINAL_FRAME { $$ = K_FINAL_FRAME; }
+| K_FRAME_NUMBER { $$ = K_FRAME_NUMBER; } | K_IMAGE_WIDTH { $$ = K_IMAGE_WIDTH; }
+| K_IMAGE_HEIGHT { $$ = K_IMAGE_HEIGHT; } | K_NOW { $$ = K_NOW; }
 ;
 
 %type <num> const_kw2;

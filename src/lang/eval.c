@@ -672,7 +672,28 @@ static void eval_looks_like(lang *L, object *o, ast *it) {
   o->flags |= OBJ_NO_SHADOW;
 }
 
+/* light_source { LIGHT MODIFIERS }: a copy of a declared light, moved by
+ * the object modifiers after it. */
+static object *light_copy(lang *L, ast *node) {
+  const object *src = node->v[0].u.obj;
+  if (!src->light) {
+    diag_error(node->vloc[0],
+               "light_source { } may start with a light identifier, not "
+               "another object");
+    return NULL;
+  }
+  object *o = object_copy(L->mem, src);
+  light *l = ARENA_NEW(L->mem, light);
+  *l = *src->light;
+  l->loc = node->loc;
+  o->light = l;
+  o->loc = node->loc;
+  for (ast *it = node->kids; it; it = it->next) eval_object_mod(L, o, it);
+  return o;
+}
+
 static object *eval_light(lang *L, ast *node) {
+  if (node->n == 1) return light_copy(L, node);
   object *o = ARENA_NEW(L->mem, object);
   light *l = ARENA_NEW(L->mem, light);
   l->kind = LIGHT_POINT;

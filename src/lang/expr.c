@@ -11,6 +11,8 @@
 #include "lang/lang.h"
 #include "lang/lex.h"
 #include "lang/srcfile.h"
+#include "lang/fn.h"
+#include "lang/vspline.h"
 #include "math/xform.h"
 #include "texture/noise.h"
 #include "parser.h"
@@ -336,6 +338,113 @@ value expr_colour_items(lang *L, value head, ast_list items, bool force) {
     }
   }
   return c;
+}
+
+/* ---- Splines --------------------------------------------------------- */
+
+static vspline_kind spline_kind_of(int kw) {
+  switch (kw) {
+  case K_QUADRATIC_SPLINE: return VSPLINE_QUADRATIC;
+  case K_CUBIC_SPLINE: return VSPLINE_CUBIC;
+  case K_NATURAL_SPLINE: return VSPLINE_NATURAL;
+  default: return VSPLINE_LINEAR;
+  }
+}
+
+/* The items in order: a kind sets the kind, a spline identifier brings
+ * its kind and points, and the values pair up as T, POINT. */
+value expr_spline(lang *L, srcloc at, ast_list items) {
+  int n = 0, cap = 0, dim = 2;
+  double *t = NULL;
+  double(*p)[5] = NULL;
+  vspline_kind kind = VSPLINE_LINEAR;
+  const ast *pending = NULL; /* a T waiting for its point */
+  double last[5] = {0};      /* the point read last */
+  for (const ast *it = items.head; it; it = it->next) {
+    int need = it->kind == AST_IDENT ? it->v[0].u.spl->n : 1;
+    if (n + need > cap) {
+      cap = 2 * (n + need) + 8;
+      t = xrealloc(t, (size_t)cap * sizeof *t);
+      p = xrealloc(p, (size_t)cap * sizeof *p);
+    }
+    if (it->kind == AST_IDENT) {
+      const vspline *s = it->v[0].u.spl;
+      kind = s->kind;
+      if (s->dim > dim) dim = s->dim;
+      memcpy(t + n, s->t, (size_t)s->n * sizeof *t);
+      memcpy(p + n, s->p, (size_t)s->n * sizeof *p);
+      n += s->n;
+    } else if (it->kind != AST_VALUE) {
+      kind = spline_kind_of(it->kind);
+    } else if (!pending) {
+      pending = it;
+    } else {
+      t[n] = expr_get_float(L, &pending->v[0], pending->vloc[0],
+                            "a spline's parameter");
+      const value *v = &it->v[0];
+      if (!value_is_numeric(v)) {
+        diag_error(it->vloc[0], "a spline's point must be a vector, not a %s",
+                   kind_name(v));
+      } else {
+        /* POV-Ray reads each point over the one before: a point of fewer
+           components keeps the rest of the one before (a float is a
+           point of two) */
+        int d = v->kind == VAL_FLOAT ? 2 : v->dim;
+        if (d > dim) dim = d;
+        value_components(v, d, last);
+      }
+      memcpy(p[n], last, sizeof last);
+      n++;
+      pending = NULL;
+    }
+  }
+  if (pending)
+    diag_error(pending->vloc[0],
+               "a spline's parameter needs its point after it");
+  if (n == 0) diag_error(at, "a spline needs at least one point");
+  value r = {.kind = VAL_SPLINE};
+  r.u.spl = vspline_new(L->mem, kind, n, t, (const double(*)[5])p, dim);
+  free(t);
+  free(p);
+  return r;
+}
+
+value expr_spline_at(lang *L, value s, value t, int kind_kw, srcloc tat) {
+  const vspline *sp = s.u.spl;
+  double c[5];
+  vspline_eval(L->mem, sp, kind_kw ? spline_kind_of(kind_kw) : sp->kind,
+               expr_get_float(L, &t, tat, "a spline's parameter"), c);
+  return value_vector(sp->dim, c);
+}
+
+typedef struct spline_fn {
+  arena *mem;
+  const vspline *s;
+} spline_fn;
+
+static void spline_fn_point(const void *data, const double *x, double *out5) {
+  const spline_fn *f = data;
+  vspline_eval(f->mem, f->s, f->s->kind, x[0], out5);
+}
+
+/* Used as a number, a spline function gives its first component. */
+static double spline_fn_first(const void *data, const double *x) {
+  double c[5];
+  spline_fn_point(data, x, c);
+  return c[0];
+}
+
+value expr_spline_function(lang *L, value s, srcloc at) {
+  spline_fn *f = ARENA_NEW(L->mem, spline_fn);
+  f->mem = L->mem;
+  f->s = s.u.spl;
+  fn_code *code = (fn_code *)fn_external(L->mem, spline_fn_first, f,
+                                         spline_fn_point, f, at);
+  code->n_params = code->n_locals = 1;
+  code->vector_dim = f->s->dim;
+  value v = {.kind = VAL_FUNCTION};
+  v.u.fn = code;
+  return v;
 }
 
 /* ---- Random numbers (POVRAY-PARITY.md) ------------------------------- */

@@ -30,6 +30,13 @@ value expr_rgb(struct lang *L, int keyword, value v, srcloc at);
 /* Applies `red F`, `green F`... items to head.  force marks the result
  * as a colour even when there are no items. */
 value expr_colour_items(struct lang *L, value head, ast_list items, bool force);
+/* spline { ITEMS }: the kinds, spline identifiers and values read. */
+value expr_spline(struct lang *L, srcloc at, ast_list items);
+/* S(t) (kind_kw 0) or S(t, KIND): t's place is tat. */
+value expr_spline_at(struct lang *L, value s, value t, int kind_kw,
+                     srcloc tat);
+/* function { SPLINE }: a function of one parameter giving the points. */
+value expr_spline_function(struct lang *L, value s, srcloc at);
 
 /* Checked conversions for the evaluator: report "expected a float, found
  * a vector" at `at` and return a default when the kind is wrong. */

@@ -3,6 +3,7 @@
 #include <math.h>
 
 #include "texture/noise.h"
+#include "texture/pigment.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -385,10 +386,12 @@ static double run(const fn_insn *code, uint32_t n, double *locals, int depth) {
     case FN_CALL_PART: {
       const fn_code *f = i->fn;
       sp -= f->n_params;
-      if (f->vector && f->n_params >= 3) {
+      if (f->vector) {
         double out[5];
         f->vector(f->vector_data, st + sp, out);
-        st[sp] = out[i->a];
+        st[sp] = i->a == FN_PART_GREY
+                     ? rgbft_grey((rgbft){out[0], out[1], out[2], 0, 0})
+                     : out[i->a];
       } else {
         st[sp] = fn_eval_depth(f, st + sp, depth + 1);
       }

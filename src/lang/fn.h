@@ -43,7 +43,8 @@ typedef enum fn_op {
   FN_SELECT4,
   FN_CALL,      /* fn: a user function; its arguments are on the stack */
   FN_CALL_PART, /* the same, then component a of the colour a pigment
-                   function gives (a float function's value for any a) */
+                   function gives (a float function's value for any a);
+                   a = FN_PART_GREY: the colour's grey */
   FN_SUM,
   FN_PROD,     /* a: the variable; the body follows, b instructions */
   FN_INTERNAL, /* a: POV-Ray's internal function number, on the locals */
@@ -82,6 +83,9 @@ typedef enum fn_math {
 
 struct fn_code;
 
+/* FN_CALL_PART's part for .gray */
+#define FN_PART_GREY 5
+
 /* Functions scry computes itself from x, y, z: pattern { } and
  * pigment { } functions (the data is the pattern or pigment). */
 typedef double (*fn_scalar_fn)(const void *data, const double *xyz);
@@ -111,6 +115,9 @@ typedef struct fn_code {
    * expression; fn_eval gives its grey */
   fn_vector_fn vector;
   const void *vector_data;
+  /* how many of those numbers a call gives: 0 for a colour (5); spline
+     functions give their spline's */
+  int vector_dim;
 } fn_code;
 
 /* The body's tree, built by the parser's actions. */

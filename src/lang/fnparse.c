@@ -163,6 +163,7 @@ fn_node *fnp_user_call_part(lang *L, value f, fn_node *args, int member,
   case K_T:
   case K_FILTER: part = 3; break;
   case K_TRANSMIT: part = 4; break;
+  case K_GRAY: part = FN_PART_GREY; break;
   default:
     diag_error(at, "a function's value has no .%s here",
                lex_token_name(member));
@@ -230,6 +231,7 @@ value fnp_call(lang *L, value f, ast_list args, srcloc at) {
   if (code->vector) { /* a pigment function: its colour */
     double c[5];
     code->vector(code->vector_data, a, c);
+    if (code->vector_dim) return value_vector(code->vector_dim, c);
     return value_colour(c[0], c[1], c[2], c[3], c[4]);
   }
   return value_float(fn_eval(code, a));

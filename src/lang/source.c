@@ -1428,6 +1428,7 @@ static int id_token(value_kind k) {
   case VAL_MATERIAL: return MATERIAL_ID;
   case VAL_SKY_SPHERE: return SKY_SPHERE_ID;
   case VAL_FOG: return FOG_ID;
+  case VAL_SPLINE: return SPLINE_ID;
   default: return MACRO_ID;
   }
 }

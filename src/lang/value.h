@@ -40,7 +40,8 @@
   X(SLOPE_MAP, "slope_map")                                                    \
   X(MATERIAL, "material")                                                      \
   X(SKY_SPHERE, "sky_sphere")                                                  \
-  X(FOG, "fog")
+  X(FOG, "fog")                                                                \
+  X(SPLINE, "spline")
 
 typedef enum value_kind {
 #define VALUE_ENUM(id, name) VAL_##id,
@@ -90,6 +91,7 @@ typedef struct value {
     const struct macro_def *macro;
     varray *arr;
     const struct fn_code *fn;
+    const struct vspline *spl;
     struct vfile *file;
   } u;
 } value;
