@@ -3,9 +3,14 @@
 #include <float.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdalign.h>
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "render/stats.h"
 #include "util/arena.h"
@@ -26,21 +31,7 @@
 #define BVH_STACK     128
 #define BVH_SAH_DEPTH 64
 
-typedef struct build {
-  bvh_box *boxes; /* reordered in place, with order, as items move */
-  uint32_t *order;
-  bvh_node *nodes;
-  uint32_t n_nodes, cap_nodes;
-} build;
-
-/* Two consecutive nodes, for a node's children.  The array is allocated
- * once for the most nodes a tree of its items can have, so it never moves
- * (and the pages it does not use are never touched). */
-static uint32_t new_pair(build *bd) {
-  uint32_t id = bd->n_nodes;
-  bd->n_nodes += 2;
-  return id;
-}
+_Static_assert(sizeof(bvh_item) == 32, "an item is two four-lane loads");
 
 bvh_box bvh_box_of(const bbox *b) {
   double lo[3] = {b->lo.x, b->lo.y, b->lo.z},
@@ -56,60 +47,122 @@ bvh_box bvh_box_of(const bbox *b) {
   return out;
 }
 
-static const bvh_box empty_box = {{FLT_MAX, FLT_MAX, FLT_MAX},
-                                  {-FLT_MAX, -FLT_MAX, -FLT_MAX}};
+/* ---- Four lanes at once ------------------------------------------------ */
 
-/* min and max by comparison: fminf and fmaxf are calls (for their NaN
- * rules), and the build spends its time here.  Boxes hold no NaN. */
-static inline float min_f(float a, float b) {
-  return b < a ? b : a;
+/* The build's boxes are grown four floats at a time (x, y, z and a lane
+ * that is ignored): SSE where there is one, plain floats elsewhere.  The
+ * minimum and maximum are by comparison (boxes hold no NaN), keeping the
+ * accumulated value on ties, so both give the same boxes. */
+#if defined(__SSE2__)
+typedef __m128 v4;
+/* p aligned to 16 bytes (bounds), or not (items: loads of unaligned
+   data cost the same when it happens to be aligned) */
+static inline v4 v4_load(const float *p) {
+  return _mm_load_ps(p);
 }
-static inline float max_f(float a, float b) {
-  return b > a ? b : a;
+static inline v4 v4_loadu(const float *p) {
+  return _mm_loadu_ps(p);
+}
+static inline void v4_store(float *p, v4 a) {
+  _mm_store_ps(p, a);
+}
+/* minps(x, y) is x < y ? x : y */
+static inline v4 v4_lower(v4 acc, v4 x) {
+  return _mm_min_ps(x, acc);
+}
+static inline v4 v4_raise(v4 acc, v4 x) {
+  return _mm_max_ps(x, acc);
+}
+/* lo + hi in lanes 0-2 and 0 in lane 3, which holds an item's index (as
+ * a float, a denormal, which some processors add slowly) */
+static inline v4 v4_centre2(v4 lo, v4 hi) {
+  const v4 xyz = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+  return _mm_add_ps(_mm_and_ps(lo, xyz), _mm_and_ps(hi, xyz));
+}
+#else
+typedef struct v4 {
+  float f[4];
+} v4;
+static inline v4 v4_load(const float *p) {
+  v4 a;
+  memcpy(a.f, p, sizeof a.f);
+  return a;
+}
+static inline v4 v4_loadu(const float *p) {
+  return v4_load(p);
+}
+static inline void v4_store(float *p, v4 a) {
+  memcpy(p, a.f, sizeof a.f);
+}
+static inline v4 v4_lower(v4 acc, v4 x) {
+  for (int i = 0; i < 4; i++) acc.f[i] = x.f[i] < acc.f[i] ? x.f[i] : acc.f[i];
+  return acc;
+}
+static inline v4 v4_raise(v4 acc, v4 x) {
+  for (int i = 0; i < 4; i++) acc.f[i] = x.f[i] > acc.f[i] ? x.f[i] : acc.f[i];
+  return acc;
+}
+static inline v4 v4_centre2(v4 lo, v4 hi) {
+  for (int i = 0; i < 3; i++) lo.f[i] += hi.f[i];
+  lo.f[3] = 0;
+  return lo;
+}
+#endif
+
+/* ---- Bounds of items --------------------------------------------------- */
+
+/* The bounds of a set of items: their box (lo, hi) and the box of their
+ * centroids (clo, chi, in centre2 units), lanes 0-2 of each. */
+typedef struct bounds {
+  alignas(16) float lo[4];
+  alignas(16) float hi[4];
+  alignas(16) float clo[4];
+  alignas(16) float chi[4];
+} bounds;
+
+static const bounds empty_bounds = {{FLT_MAX, FLT_MAX, FLT_MAX, FLT_MAX},
+                                    {-FLT_MAX, -FLT_MAX, -FLT_MAX, -FLT_MAX},
+                                    {FLT_MAX, FLT_MAX, FLT_MAX, FLT_MAX},
+                                    {-FLT_MAX, -FLT_MAX, -FLT_MAX, -FLT_MAX}};
+
+/* Twice the centre of an item along an axis: what items are sorted by
+ * (lane a of v4_centre2). */
+static inline float centre2(const bvh_item *it, int a) {
+  return it->lo[a] + it->hi[a];
 }
 
-static inline void box_grow(bvh_box *acc, const bvh_box *b) {
-  for (int a = 0; a < 3; a++) {
-    acc->lo[a] = min_f(acc->lo[a], b->lo[a]);
-    acc->hi[a] = max_f(acc->hi[a], b->hi[a]);
-  }
+static inline void bounds_add(bounds *b, const bvh_item *it) {
+  v4 lo = v4_loadu(it->lo), hi = v4_loadu(it->hi), c = v4_centre2(lo, hi);
+  v4_store(b->lo, v4_lower(v4_load(b->lo), lo));
+  v4_store(b->hi, v4_raise(v4_load(b->hi), hi));
+  v4_store(b->clo, v4_lower(v4_load(b->clo), c));
+  v4_store(b->chi, v4_raise(v4_load(b->chi), c));
 }
 
-static double box_area(const bvh_box *b) {
-  double dx = (double)b->hi[0] - b->lo[0], dy = (double)b->hi[1] - b->lo[1],
-         dz = (double)b->hi[2] - b->lo[2];
+static inline void bounds_merge(bounds *acc, const bounds *b) {
+  v4_store(acc->lo, v4_lower(v4_load(acc->lo), v4_load(b->lo)));
+  v4_store(acc->hi, v4_raise(v4_load(acc->hi), v4_load(b->hi)));
+  v4_store(acc->clo, v4_lower(v4_load(acc->clo), v4_load(b->clo)));
+  v4_store(acc->chi, v4_raise(v4_load(acc->chi), v4_load(b->chi)));
+}
+
+static inline void box_merge(bounds *acc, const bounds *b) {
+  v4_store(acc->lo, v4_lower(v4_load(acc->lo), v4_load(b->lo)));
+  v4_store(acc->hi, v4_raise(v4_load(acc->hi), v4_load(b->hi)));
+}
+
+static double area_of(const float lo[], const float hi[]) {
+  double dx = (double)hi[0] - lo[0], dy = (double)hi[1] - lo[1],
+         dz = (double)hi[2] - lo[2];
   if (dx < 0 || dy < 0 || dz < 0) return 0;
   return 2 * (dx * dy + dy * dz + dz * dx);
 }
 
-/* Twice the centre of a box along an axis: what items are sorted by. */
-static inline float centre2(const bvh_box *b, int a) {
-  return b->lo[a] + b->hi[a];
+static double box_area(const bvh_box *b) {
+  return area_of(b->lo, b->hi);
 }
 
-/* The bounds of a range of items: their box and the box of their
- * centroids (in centre2 units). */
-typedef struct bounds {
-  bvh_box box, cb;
-} bounds;
-
-static const bounds empty_bounds = {
-    {{FLT_MAX, FLT_MAX, FLT_MAX}, {-FLT_MAX, -FLT_MAX, -FLT_MAX}},
-    {{FLT_MAX, FLT_MAX, FLT_MAX}, {-FLT_MAX, -FLT_MAX, -FLT_MAX}}};
-
-static inline void bounds_add(bounds *b, const bvh_box *item) {
-  box_grow(&b->box, item);
-  for (int a = 0; a < 3; a++) {
-    float c = centre2(item, a);
-    b->cb.lo[a] = min_f(b->cb.lo[a], c);
-    b->cb.hi[a] = max_f(b->cb.hi[a], c);
-  }
-}
-
-static inline void bounds_merge(bounds *acc, const bounds *b) {
-  box_grow(&acc->box, &b->box);
-  box_grow(&acc->cb, &b->cb);
-}
+/* ---- Binned SAH (Wald 2007) -------------------------------------------- */
 
 /* A bin: its items' bounds (so that the children of a split need no pass
  * of their own to find theirs) and their number. */
@@ -123,6 +176,7 @@ typedef struct bin {
 typedef struct binning {
   float lo, scale;
   int n; /* bins in use, at most SAH_BINS */
+  int axis;
 } binning;
 
 static inline int bin_of(const binning *g, float c) {
@@ -130,9 +184,46 @@ static inline int bin_of(const binning *g, float c) {
   return k < 0 ? 0 : k >= g->n ? g->n - 1 : k;
 }
 
-/* A split of a node: the items in bins [0, bin] of the axis go left. */
+/* The binned items of one node, filled by the pass that makes the node
+ * (the partition of its parent) or by one of its own: valid when ready. */
+typedef struct node_bins {
+  bool ready;
+  binning g;
+  bin bins[SAH_BINS];
+} node_bins;
+
+/* The binning of n items with bounds bn along the longest axis of their
+ * centroids, as Wald (2007) does, with empty bins; false when the
+ * centroids coincide.  Binning all three axes finds a slightly better
+ * tree (2% fewer box tests on bench/mesh2.sh's mesh) in half again the
+ * build time, most of a large mesh's build. */
+static bool bins_init(node_bins *nb, uint32_t n, const bounds *bn) {
+  binning *g = &nb->g;
+  float longest = -1;
+  g->axis = 0;
+  for (int a = 0; a < 3; a++) {
+    float extent = bn->chi[a] - bn->clo[a];
+    if (extent > longest) longest = extent, g->axis = a;
+  }
+  g->lo = bn->clo[g->axis];
+  g->n = n < SAH_BINS ? (int)n : SAH_BINS;
+  nb->ready = longest > 0;
+  if (!nb->ready) return false;
+  g->scale = g->n / longest;
+  for (int k = 0; k < g->n; k++)
+    nb->bins[k].b = empty_bounds, nb->bins[k].count = 0;
+  return true;
+}
+
+static inline void bins_add(node_bins *nb, const bvh_item *it) {
+  bin *k = &nb->bins[bin_of(&nb->g, centre2(it, nb->g.axis))];
+  bounds_add(&k->b, it);
+  k->count++;
+}
+
+/* A split of a node: the items in bins [0, bin] of the binning go left. */
 typedef struct split {
-  int axis, bin;
+  int bin;
   binning g;
   bounds left, right; /* of the items either side */
 } split;
@@ -142,25 +233,25 @@ static bool best_in_axis(const bin bins[SAH_BINS], int nb, double inv_area,
                          double *best, int *bin_out) {
   double right_area[SAH_BINS];
   uint32_t right_count[SAH_BINS];
-  bvh_box acc = empty_box;
+  bounds acc = empty_bounds;
   uint32_t cnt = 0;
   for (int i = nb - 1; i > 0; i--) {
-    box_grow(&acc, &bins[i].b.box);
+    box_merge(&acc, &bins[i].b);
     cnt += bins[i].count;
-    right_area[i] = box_area(&acc);
+    right_area[i] = area_of(acc.lo, acc.hi);
     right_count[i] = cnt;
   }
-  acc = empty_box;
+  acc = empty_bounds;
   cnt = 0;
   bool found = false;
   for (int i = 0; i < nb - 1; i++) {
-    box_grow(&acc, &bins[i].b.box);
+    box_merge(&acc, &bins[i].b);
     cnt += bins[i].count;
     if (cnt == 0 || right_count[i + 1] == 0) continue;
     double cost =
-        SAH_TRAVERSAL_COST +
-        (box_area(&acc) * cnt + right_area[i + 1] * right_count[i + 1]) *
-            inv_area;
+        SAH_TRAVERSAL_COST + (area_of(acc.lo, acc.hi) * cnt +
+                              right_area[i + 1] * right_count[i + 1]) *
+                                 inv_area;
     if (cost < *best) {
       *best = cost;
       *bin_out = i;
@@ -170,72 +261,95 @@ static bool best_in_axis(const bin bins[SAH_BINS], int nb, double inv_area,
   return found;
 }
 
+typedef struct build {
+  bvh_item *items; /* reordered in place as items move */
+  bvh_node *nodes;
+  uint32_t n_nodes;
+} build;
+
+/* Two consecutive nodes, for a node's children.  The array is allocated
+ * once for the most nodes a tree of its items can have, so it never moves
+ * (and the pages it does not use are never touched). */
+static uint32_t new_pair(build *bd) {
+  uint32_t id = bd->n_nodes;
+  bd->n_nodes += 2;
+  return id;
+}
+
 static bounds bounds_of(const build *bd, uint32_t first, uint32_t n) {
   bounds b = empty_bounds;
-  for (uint32_t i = first; i < first + n; i++) bounds_add(&b, &bd->boxes[i]);
+  for (uint32_t i = first; i < first + n; i++) bounds_add(&b, &bd->items[i]);
   return b;
 }
 
-/* Best SAH split of [first, first + n) along the longest axis of its
- * centroids, as Wald (2007) does; false when no split is cheaper than a
- * leaf or the centroids coincide.  Binning all three axes finds a
- * slightly better tree (2% fewer box tests on bench/mesh2.sh's mesh) in
- * half again the build time, most of a large mesh's build. */
+/* Best SAH split of [first, first + n) with bounds bn, from its bins in
+ * *nb when they are ready, else binned here; false when no split is
+ * cheaper than a leaf or the centroids coincide. */
 static bool find_split(build *bd, uint32_t first, uint32_t n, const bounds *bn,
-                       split *out) {
-  bin bins[SAH_BINS];
-  binning g;
-  int axis = 0;
-  float longest = -1;
-  for (int a = 0; a < 3; a++) {
-    float extent = bn->cb.hi[a] - bn->cb.lo[a];
-    if (extent > longest) longest = extent, axis = a;
-  }
-  g.lo = bn->cb.lo[axis];
-  g.n = n < SAH_BINS ? (int)n : SAH_BINS;
-  if (!(longest > 0)) return false;
-  g.scale = g.n / longest;
-  for (int k = 0; k < g.n; k++) bins[k].b = empty_bounds, bins[k].count = 0;
-  for (uint32_t i = first; i < first + n; i++) {
-    const bvh_box *b = &bd->boxes[i];
-    bin *k = &bins[bin_of(&g, centre2(b, axis))];
-    bounds_add(&k->b, b);
-    k->count++;
+                       node_bins *nb, split *out) {
+  if (!nb->ready) {
+    if (!bins_init(nb, n, bn)) return false;
+    for (uint32_t i = first; i < first + n; i++) bins_add(nb, &bd->items[i]);
   }
   double best = (double)n; /* cost of a leaf, in units of one test */
-  double inv_area = 1 / fmax(box_area(&bn->box), SAH_MIN_AREA);
+  double inv_area = 1 / fmax(area_of(bn->lo, bn->hi), SAH_MIN_AREA);
   int k;
-  if (!best_in_axis(bins, g.n, inv_area, &best, &k)) return false;
-  out->axis = axis, out->bin = k, out->g = g;
+  if (!best_in_axis(nb->bins, nb->g.n, inv_area, &best, &k)) return false;
+  out->bin = k, out->g = nb->g;
   out->left = out->right = empty_bounds;
-  for (int i = 0; i < g.n; i++)
-    bounds_merge(i <= k ? &out->left : &out->right, &bins[i].b);
+  for (int i = 0; i < nb->g.n; i++)
+    bounds_merge(i <= k ? &out->left : &out->right, &nb->bins[i].b);
   return true;
 }
 
 static inline void swap_items(build *bd, uint32_t i, uint32_t j) {
-  bvh_box b = bd->boxes[i];
-  bd->boxes[i] = bd->boxes[j];
-  bd->boxes[j] = b;
-  uint32_t t = bd->order[i];
-  bd->order[i] = bd->order[j];
-  bd->order[j] = t;
+  bvh_item t = bd->items[i];
+  bd->items[i] = bd->items[j];
+  bd->items[j] = t;
 }
 
-/* Puts the items of bins [0, s->bin] first; the bounds of both parts
- * came with the bins. */
-static uint32_t partition(build *bd, uint32_t first, uint32_t n, const split *s,
-                          bounds *left, bounds *right) {
-  uint32_t i = first, j = first + n;
-  *left = s->left;
-  *right = s->right;
-  while (i < j) {
-    if (bin_of(&s->g, centre2(&bd->boxes[i], s->axis)) <= s->bin)
-      i++;
-    else
-      swap_items(bd, i, --j);
+/* The children's bins, to be filled by the partition that makes them:
+ * for a child that will be split by the SAH (more than a leaf's items,
+ * not too deep) and whose centroids do not coincide. */
+static void child_bins(const split *s, uint32_t n_left, uint32_t n, int depth,
+                       node_bins kid[2]) {
+  uint32_t count[2] = {n_left, n - n_left};
+  const bounds *b[2] = {&s->left, &s->right};
+  for (int c = 0; c < 2; c++) {
+    kid[c].ready = false;
+    if (count[c] > BVH_LEAF_MAX && depth + 1 < BVH_SAH_DEPTH)
+      bins_init(&kid[c], count[c], b[c]);
   }
-  return i - first;
+}
+
+/* Puts the items of bins [0, s->bin] first and returns their number
+ * (n_left, from the bins); each item is binned for the child it goes to
+ * on the way, so that the children need no pass of their own (one pass
+ * over the items a level instead of two). */
+static void partition(build *bd, uint32_t first, uint32_t n, const split *s,
+                      node_bins kid[2]) {
+  uint32_t i = first, j = first + n;
+  /* bin_of(c) <= bin exactly when (c - lo) * scale < bin + 1 (bin + 1 is
+     below the last bin, so the clamps do not matter) */
+  const float lo = s->g.lo, scale = s->g.scale, below = (float)(s->bin + 1);
+  const int axis = s->g.axis;
+  while (i < j) {
+    const bvh_item *it = &bd->items[i];
+    if ((centre2(it, axis) - lo) * scale < below) {
+      if (kid[0].ready) bins_add(&kid[0], it);
+      i++;
+    } else {
+      swap_items(bd, i, --j);
+      if (kid[1].ready) bins_add(&kid[1], &bd->items[j]);
+    }
+  }
+}
+
+/* The number of items in bins [0, k] of a node's bins. */
+static uint32_t count_left(const node_bins *nb, int k) {
+  uint32_t n = 0;
+  for (int i = 0; i <= k; i++) n += nb->bins[i].count;
+  return n;
 }
 
 /* Quickselect with a three-way partition (equal keys in the middle, so
@@ -245,10 +359,10 @@ static void select_kth(build *bd, uint32_t first, uint32_t n, uint32_t k,
                        int axis) {
   uint32_t lo = first, hi = first + n, want = first + k; /* [lo, hi) */
   while (hi - lo > 1) {
-    float pivot = centre2(&bd->boxes[lo + (hi - lo) / 2], axis);
+    float pivot = centre2(&bd->items[lo + (hi - lo) / 2], axis);
     uint32_t lt = lo, i = lo, gt = hi;
     while (i < gt) {
-      float c = centre2(&bd->boxes[i], axis);
+      float c = centre2(&bd->items[i], axis);
       if (c < pivot)
         swap_items(bd, lt++, i++);
       else if (c > pivot)
@@ -265,25 +379,32 @@ static void select_kth(build *bd, uint32_t first, uint32_t n, uint32_t k,
   }
 }
 
-/* Splits [first, first + n) in two; returns the size of the left part,
- * the axis the children are ordered along and their bounds. */
+/* Splits [first, first + n), whose bins are in *nb (or not ready), in
+ * two; returns the size of the left part, the axis the children are
+ * ordered along, their bounds and their bins. */
 static uint32_t split_items(build *bd, uint32_t first, uint32_t n, int depth,
-                            const bounds *bn, int *axis, bounds child[2]) {
+                            const bounds *bn, node_bins *nb, int *axis,
+                            bounds child[2], node_bins kid[2]) {
   split s;
-  if (depth < BVH_SAH_DEPTH && find_split(bd, first, n, bn, &s)) {
-    uint32_t left = partition(bd, first, n, &s, &child[0], &child[1]);
-    *axis = s.axis;
-    if (left > 0 && left < n) return left;
+  if (depth < BVH_SAH_DEPTH && find_split(bd, first, n, bn, nb, &s)) {
+    uint32_t left = count_left(nb, s.bin);
+    child_bins(&s, left, n, depth, kid);
+    partition(bd, first, n, &s, kid);
+    child[0] = s.left;
+    child[1] = s.right;
+    *axis = s.g.axis;
+    return left; /* 0 < left < n: best_in_axis splits between items */
   }
   /* no cheaper split, or too deep for the SAH: split at the median item
    * along the longest axis, which bounds the depth by log2(n) */
   float d[3];
-  for (int a = 0; a < 3; a++) d[a] = bn->cb.hi[a] - bn->cb.lo[a];
+  for (int a = 0; a < 3; a++) d[a] = bn->chi[a] - bn->clo[a];
   *axis = d[1] > d[0] && d[1] >= d[2] ? 1 : d[2] > d[0] && d[2] > d[1] ? 2 : 0;
   uint32_t left = n / 2;
   select_kth(bd, first, n, left, *axis);
   child[0] = bounds_of(bd, first, left);
   child[1] = bounds_of(bd, first + left, n - left);
+  kid[0].ready = kid[1].ready = false;
   return left;
 }
 
@@ -300,27 +421,30 @@ static void make_inner(bvh_node *node, uint32_t right, int axis) {
 }
 
 static void set_box(bvh_node *node, const bounds *bn) {
-  memcpy(node->lo, bn->box.lo, sizeof node->lo);
-  memcpy(node->hi, bn->box.hi, sizeof node->hi);
+  memcpy(node->lo, bn->lo, sizeof node->lo);
+  memcpy(node->hi, bn->hi, sizeof node->hi);
 }
 
 /* Makes node id (already allocated, its box set) a leaf or an inner node
- * over [first, first + n), with its subtree. */
+ * over [first, first + n), with its subtree; *nb holds its bins when
+ * they are ready. */
 static void build_node(build *bd, uint32_t id, uint32_t first, uint32_t n,
-                       int depth, const bounds *bn) {
+                       int depth, const bounds *bn, node_bins *nb) {
   if (n <= BVH_LEAF_MAX) {
     make_leaf(&bd->nodes[id], first, n);
     return;
   }
   int axis;
   bounds child[2];
-  uint32_t left = split_items(bd, first, n, depth, bn, &axis, child);
+  node_bins kid[2];
+  uint32_t left = split_items(bd, first, n, depth, bn, nb, &axis, child, kid);
   uint32_t pair = new_pair(bd);
   make_inner(&bd->nodes[id], pair, axis);
   set_box(&bd->nodes[pair], &child[0]);
   set_box(&bd->nodes[pair + 1], &child[1]);
-  build_node(bd, pair, first, left, depth + 1, &child[0]);
-  build_node(bd, pair + 1, first + left, n - left, depth + 1, &child[1]);
+  build_node(bd, pair, first, left, depth + 1, &child[0], &kid[0]);
+  build_node(bd, pair + 1, first + left, n - left, depth + 1, &child[1],
+             &kid[1]);
 }
 
 /* ---- Building the two halves at once ------------------------------- */
@@ -336,11 +460,12 @@ typedef struct half {
   build bd;
   uint32_t root, first, n;
   bounds bn;
+  node_bins *bins;
 } half;
 
 static void *build_half(void *arg) {
   half *h = arg;
-  build_node(&h->bd, h->root, h->first, h->n, 1, &h->bn);
+  build_node(&h->bd, h->root, h->first, h->n, 1, &h->bn, h->bins);
   return NULL;
 }
 
@@ -348,19 +473,21 @@ static void *build_half(void *arg) {
  * one builds the right half.  A subtree of m items takes at most 2m - 2
  * nodes besides its root (a pair per inner node, at most m - 1 of them). */
 static void build_root(build *bd, uint32_t n, const bounds *bn) {
+  node_bins root = {.ready = false};
   new_pair(bd); /* the root and the unused node 1 */
   set_box(&bd->nodes[0], bn);
   if (n < BVH_PARALLEL_MIN) {
-    build_node(bd, 0, 0, n, 0, bn);
+    build_node(bd, 0, 0, n, 0, bn, &root);
     return;
   }
   int axis;
   bounds child[2];
-  uint32_t left = split_items(bd, 0, n, 0, bn, &axis, child);
+  node_bins kid[2];
+  uint32_t left = split_items(bd, 0, n, 0, bn, &root, &axis, child, kid);
   uint32_t pair = new_pair(bd);
   make_inner(&bd->nodes[0], pair, axis);
-  half h[2] = {{*bd, pair, 0, left, child[0]},
-               {*bd, pair + 1, left, n - left, child[1]}};
+  half h[2] = {{*bd, pair, 0, left, child[0], &kid[0]},
+               {*bd, pair + 1, left, n - left, child[1], &kid[1]}};
   h[1].bd.n_nodes = bd->n_nodes + 2 * left;
   for (int k = 0; k < 2; k++) set_box(&bd->nodes[pair + k], &child[k]);
   pthread_t thread;
@@ -374,19 +501,24 @@ static void build_root(build *bd, uint32_t n, const bounds *bn) {
 /* Nodes are read in pairs of 32 bytes: the array is aligned to a line. */
 #define BVH_LINE 64
 
-bvh_node *bvh_build_boxes(bvh_box *boxes, uint32_t *order, uint32_t n,
-                          uint32_t *n_nodes) {
+bvh_node *bvh_build_items(bvh_item *items, uint32_t n, uint32_t *n_nodes) {
   size_t bytes = ((size_t)2 * n + 2) * sizeof(bvh_node);
   bvh_node *nodes =
       aligned_alloc(BVH_LINE, (bytes + BVH_LINE - 1) & ~(size_t)(BVH_LINE - 1));
   if (!nodes) nodes = xmalloc(bytes); /* unaligned is only slower */
   if (bytes >= MEM_HUGE_MIN) mem_advise_huge(nodes, bytes);
-  build bd = {boxes, order, nodes, 0, 0};
-  for (uint32_t i = 0; i < n; i++) order[i] = i;
+  build bd = {items, nodes, 0};
   bounds bn = bounds_of(&bd, 0, n);
   build_root(&bd, n, &bn);
   *n_nodes = bd.n_nodes;
   return bd.nodes;
+}
+
+void bvh_item_set(bvh_item *it, const bvh_box *b, uint32_t id) {
+  memcpy(it->lo, b->lo, sizeof it->lo);
+  memcpy(it->hi, b->hi, sizeof it->hi);
+  it->id = id;
+  it->pad = 0;
 }
 
 /* The volumes of the objects of one leaf, chosen against the leaf's
@@ -446,10 +578,15 @@ static void build_objects(bvh *b, const object *const *objs, const bbox *boxes,
                           uint32_t n, bool volumes) {
   memset(b, 0, sizeof *b);
   if (n == 0) return;
-  bvh_box *fb = xmalloc(n * sizeof *fb);
+  bvh_item *items = xmalloc(n * sizeof *items);
   uint32_t *order = xmalloc(n * sizeof *order);
-  for (uint32_t i = 0; i < n; i++) fb[i] = bvh_box_of(&boxes[i]);
-  b->nodes = bvh_build_boxes(fb, order, n, &b->n_nodes);
+  for (uint32_t i = 0; i < n; i++) {
+    bvh_box fb = bvh_box_of(&boxes[i]);
+    bvh_item_set(&items[i], &fb, i);
+  }
+  b->nodes = bvh_build_items(items, n, &b->n_nodes);
+  for (uint32_t i = 0; i < n; i++) order[i] = items[i].id;
+  free(items);
   b->objs = xmalloc(n * sizeof *b->objs);
   for (uint32_t i = 0; i < n; i++) b->objs[i] = objs[order[i]];
   b->n_objs = n;
@@ -457,7 +594,6 @@ static void build_objects(bvh *b, const object *const *objs, const bbox *boxes,
     choose_volumes(b, boxes, order);
   else
     b->n_by_kind[BOUND_AABB] = n;
-  free(fb);
   free(order);
 }
 

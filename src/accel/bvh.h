@@ -5,7 +5,7 @@
  *
  * Two levels use the same code: the scene's hierarchy over objects
  * (bvh_build, bvh_intersect) and each mesh's hierarchy over its triangles
- * (shapes/mesh.c), which calls the core below, bvh_build_boxes and
+ * (shapes/mesh.c), which calls the core below, bvh_build_items and
  * bvh_traverse, directly; instances of a mesh share its hierarchy. */
 #ifndef SCRY_ACCEL_BVH_H
 #define SCRY_ACCEL_BVH_H
@@ -31,7 +31,7 @@ typedef struct bvh_node {
   uint16_t axis; /* inner: the split axis, for front-to-back order */
 } bvh_node;
 
-/* An item's box for the build: float, already rounded outwards. */
+/* A float box, already rounded outwards. */
 typedef struct bvh_box {
   float lo[3], hi[3];
 } bvh_box;
@@ -39,12 +39,22 @@ typedef struct bvh_box {
 /* The float box that contains the double box b. */
 bvh_box bvh_box_of(const bbox *b);
 
-/* The core build over n >= 1 boxes.  The boxes are reordered in place into
- * leaf order (leaves refer to ranges of it); order[i] receives the index
- * the box now at i had on entry.  Returns the nodes (free() them) and
- * their number in *n_nodes; the root is node 0. */
-bvh_node *bvh_build_boxes(bvh_box *boxes, uint32_t *order, uint32_t n,
-                          uint32_t *n_nodes);
+/* An item of the build: its box and the caller's index for it, laid out
+ * so that the build reads lo and hi four floats at a time. */
+typedef struct bvh_item {
+  float lo[3];
+  uint32_t id;
+  float hi[3];
+  uint32_t pad; /* 0 */
+} bvh_item;
+
+void bvh_item_set(bvh_item *it, const bvh_box *b, uint32_t id);
+
+/* The core build over n >= 1 items.  The items are reordered in place
+ * into leaf order (leaves refer to ranges of it), carrying their ids.
+ * Returns the nodes (free() them) and their number in *n_nodes; the root
+ * is node 0. */
+bvh_node *bvh_build_items(bvh_item *items, uint32_t n, uint32_t *n_nodes);
 
 /* Called for each leaf the ray reaches, nearest first, with the range of
  * items [first, first + count); returns true when it found a hit, after

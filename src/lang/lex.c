@@ -24,7 +24,35 @@ static inline bool digit(char c) {
   return (unsigned char)(c - '0') < 10;
 }
 
-double lex_number(const char *p, size_t *len) {
+/* The digits at s, added to *mant: their number.  Only for the first 19
+ * digits of a literal, which cannot overflow it (more wrap around, and
+ * the caller reads the literal again). */
+static inline int add_digits(const char *s, uint64_t *mant) {
+  uint64_t m = *mant;
+  const char *d = s;
+  for (; digit(*d); d++) m = m * 10 + (uint64_t)(*d - '0');
+  *mant = m;
+  return (int)(d - s);
+}
+
+/* The exponent part at s, if there is one: adds it to *exp10 and returns
+ * its end (else s). */
+static const char *exponent(const char *s, int *exp10) {
+  if (*s != 'e' && *s != 'E') return s;
+  const char *e = s + 1;
+  int sign = 1, ev = 0;
+  if (*e == '+' || *e == '-') sign = *e++ == '-' ? -1 : 1;
+  if (!digit(*e)) return s;
+  for (; digit(*e); e++)
+    if (ev < 10000) ev = ev * 10 + (*e - '0');
+  *exp10 += sign * ev;
+  return e;
+}
+
+/* The literal at p when it has more than 19 digits: converted exactly
+ * while at most 19 of them are significant (leading zeros are not),
+ * else by strtod. */
+static double long_number(const char *p, size_t *len) {
   const char *s = p;
   uint64_t mant = 0;
   int digits = 0, exp10 = 0;
@@ -48,19 +76,32 @@ double lex_number(const char *p, size_t *len) {
       }
     }
   }
-  if (*s == 'e' || *s == 'E') {
-    const char *e = s + 1;
-    int sign = 1, ev = 0;
-    if (*e == '+' || *e == '-') sign = *e++ == '-' ? -1 : 1;
-    if (digit(*e)) {
-      for (; digit(*e); e++)
-        if (ev < 10000) ev = ev * 10 + (*e - '0');
-      exp10 += sign * ev;
-      s = e;
-    }
-  }
+  s = exponent(s, &exp10);
   if (len) *len = (size_t)(s - p);
   if (exact && mant < EXACT_MANTISSA && exp10 >= -22 && exp10 <= 22) {
+    double m = (double)mant;
+    return exp10 >= 0 ? m * exact_pow10[exp10] : m / exact_pow10[-exp10];
+  }
+  return strtod(p, NULL);
+}
+
+/* Most literals have at most 19 digits in all, which the mantissa holds
+ * without a check per digit (a mesh2's lists are millions of them); a
+ * longer one is read again by long_number. */
+double lex_number(const char *p, size_t *len) {
+  uint64_t mant = 0;
+  int n = add_digits(p, &mant), exp10 = 0;
+  const char *s = p + n;
+  if (*s == '.') {
+    int frac = n < 19 ? add_digits(s + 1, &mant) : 20;
+    n += frac;
+    exp10 = -frac;
+    s += 1 + frac;
+  }
+  if (n > 19) return long_number(p, len);
+  s = exponent(s, &exp10);
+  if (len) *len = (size_t)(s - p);
+  if (mant < EXACT_MANTISSA && exp10 >= -22 && exp10 <= 22) {
     double m = (double)mant;
     return exp10 >= 0 ? m * exact_pow10[exp10] : m / exact_pow10[-exp10];
   }

@@ -588,10 +588,9 @@ static uint32_t drop_degenerate(mesh_build *b, bbox *box) {
 }
 
 /* Puts the items of an array into leaf order: new[i] = old[order[i]],
- * into a new array (the old one is freed): reading in the
+ * into `into` or else a new array (the old one is freed): reading in the
  * permutation's order and writing in sequence is faster than following
- * its cycles, and the build's boxes, freed before, leave more room than
- * the copy takes. */
+ * its cycles. */
 static void *gather(void *base, size_t size, const uint32_t *order, uint32_t n,
                     void *into) {
   unsigned char *out = into ? into : xmalloc((size_t)n * size);
@@ -606,34 +605,47 @@ static void *gather(void *base, size_t size, const uint32_t *order, uint32_t n,
   return out;
 }
 
+/* The items' ids in leaf order, moved into the last 4 n bytes of the
+ * items' own memory, which leaves the rest free for the faces.  Going
+ * from the last item down, each id lands past every id still to be read
+ * (item k's ends at byte 32 k + 16, the id of item i > k goes to 28 n +
+ * 4 i), so none is overwritten before it is read. */
+static uint32_t *ids_to_tail(bvh_item *items, uint32_t n) {
+  _Static_assert(sizeof *items == 32, "the ids' places above hold");
+  uint32_t *ids = (uint32_t *)((char *)items + (size_t)n * 28);
+  for (uint32_t i = n; i-- > 0;) ids[i] = items[i].id;
+  return ids;
+}
+
 /* The hierarchy over the triangles; the per-face arrays follow its leaf
- * order.  The faces move into the build's boxes (shrunk to them when the
- * mesh keeps them) and the order is freed, so the peak is the mesh plus
- * 28 bytes a triangle. */
+ * order.  The faces move into the build's items (shrunk to them when the
+ * mesh keeps them), so the peak is the mesh plus 32 bytes a triangle. */
 static void build_hierarchy(mesh_data *d, mesh_build *b) {
   uint32_t n = b->n_f;
-  bvh_box *box = xmalloc((size_t)n * sizeof *box);
-  uint32_t *order = xmalloc((size_t)n * sizeof *order);
+  bvh_item *items = xmalloc((size_t)n * sizeof *items);
   for (uint32_t i = 0; i < n; i++) {
     const uint32_t *f = b->f[i];
+    bvh_item *it = &items[i];
     for (int a = 0; a < 3; a++) {
       float x = b->v[f[0]][a], y = b->v[f[1]][a], z = b->v[f[2]][a];
       float lo = x < y ? x : y, hi = x < y ? y : x;
-      box[i].lo[a] = z < lo ? z : lo;
-      box[i].hi[a] = z > hi ? z : hi;
+      it->lo[a] = z < lo ? z : lo;
+      it->hi[a] = z > hi ? z : hi;
     }
+    it->id = i;
+    it->pad = 0;
   }
-  d->nodes = bvh_build_boxes(box, order, n, &d->n_nodes);
-  /* the faces go into the boxes' memory, which is already in use (new
+  d->nodes = bvh_build_items(items, n, &d->n_nodes);
+  const uint32_t *order = ids_to_tail(items, n);
+  /* the faces go into the items' memory, which is already in use (new
      memory costs a page fault and the clearing of every page) */
-  _Static_assert(sizeof *box >= sizeof *b->f, "faces fit the boxes' room");
-  b->f = gather(b->f, sizeof *b->f, order, n, box);
+  _Static_assert(28 >= sizeof *b->f, "faces fit below the ids");
+  b->f = gather(b->f, sizeof *b->f, order, n, items);
   if (b->fn && !b->fn_is_f)
     b->fn = gather(b->fn, sizeof *b->fn, order, n, NULL);
   if (b->fuv && !b->fuv_is_f)
     b->fuv = gather(b->fuv, sizeof *b->fuv, order, n, NULL);
   if (b->ft) b->ft = gather(b->ft, sizeof *b->ft, order, n, NULL);
-  free(order);
 }
 
 /* Hands an array to the arena (to be freed with the scene), shrunk to
