@@ -658,6 +658,36 @@ static inline double box_entry(const bvh_node *n, const slab_ray *s,
   return tmin > tmax ? INFINITY : tmin;
 }
 
+/* box_entry of the two children of an inner node (nodes pair and
+ * pair + 1) at once: with SSE2 the same operations in two lanes, so the
+ * results are those of box_entry, bit for bit. */
+static inline void pair_entry(const bvh_node *pair, const slab_ray *s,
+                              double tmin, double tmax, double out[2]) {
+#ifdef __SSE2__
+  __m128d lo = _mm_set1_pd(tmin), hi = _mm_set1_pd(tmax);
+  const __m128d round = _mm_set1_pd(BOX_FAR_ROUNDING);
+  for (int a = 0; a < 3; a++) {
+    __m128d o = _mm_set1_pd(s->o[a]), inv = _mm_set1_pd(s->inv[a]);
+    __m128d nb = _mm_set_pd(bound_at(&pair[1], s->near[a]),
+                            bound_at(&pair[0], s->near[a]));
+    __m128d fb = _mm_set_pd(bound_at(&pair[1], s->far[a]),
+                            bound_at(&pair[0], s->far[a]));
+    __m128d t0 = _mm_mul_pd(_mm_sub_pd(nb, o), inv);
+    __m128d t1 = _mm_mul_pd(_mm_mul_pd(_mm_sub_pd(fb, o), inv), round);
+    /* t0 > lo ? t0 : lo and t1 < hi ? t1 : hi, NaN keeping the bound */
+    lo = _mm_max_pd(t0, lo);
+    hi = _mm_min_pd(t1, hi);
+  }
+  __m128d miss = _mm_cmpgt_pd(lo, hi);
+  __m128d r = _mm_or_pd(_mm_and_pd(miss, _mm_set1_pd(INFINITY)),
+                        _mm_andnot_pd(miss, lo));
+  _mm_storeu_pd(out, r);
+#else
+  out[0] = box_entry(&pair[0], s, tmin, tmax);
+  out[1] = box_entry(&pair[1], s, tmin, tmax);
+#endif
+}
+
 bool bvh_traverse(const bvh_node *nodes, const ray *r, double tmin, double tmax,
                   bvh_leaf_fn leaf, void *ctx) {
   slab_ray s = {{r->o.x, r->o.y, r->o.z}, {0}, {0}, {0}};
@@ -689,8 +719,9 @@ bool bvh_traverse(const bvh_node *nodes, const ray *r, double tmin, double tmax,
       uint32_t near = n->first, far = n->first + 1;
       if (d[n->axis] < 0) near = far, far = n->first;
       tests += 2;
-      double tn = box_entry(&nodes[near], &s, tmin, tmax);
-      double tf = box_entry(&nodes[far], &s, tmin, tmax);
+      double t2[2];
+      pair_entry(&nodes[n->first], &s, tmin, tmax, t2);
+      double tn = t2[near - n->first], tf = t2[far - n->first];
       if (tn != INFINITY && tf != INFINITY) {
         if (tf < tn) {
           uint32_t t = near;
