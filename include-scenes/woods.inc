@@ -40,13 +40,13 @@
 #declare P_WoodGrain3A = pigment { wood turbulence <0.028, 0.042, 0.329> octaves 3 scale <0.121, 0.140, 1> rotate <2.0, -0.6, 0> }
 #declare P_WoodGrain3B = pigment { wood turbulence <0.020, 0.052, 0.232> octaves 4 scale <0.075, 0.088, 1> rotate <2.2, 0.1, 0> }
 #declare P_WoodGrain4A = pigment { wood turbulence <0.033, 0.024, 0.377> octaves 3 scale <0.083, 0.094, 1> rotate <2.6, -0.0, 0> }
-#declare P_WoodGrain4B = pigment { bozo turbulence 0.05 scale <0.021, 0.032, 1.57> }
+#declare P_WoodGrain4B = pigment { bozo turbulence 0.05 scale <0.025, 0.025, 0.963> }
 #declare P_WoodGrain5A = pigment { wood turbulence <0.030, 0.030, 0.290> octaves 3 scale <0.087, 0.084, 1> rotate <3.3, -0.3, 0> }
 #declare P_WoodGrain5B = pigment { wood turbulence <0.047, 0.027, 0.156> octaves 3 scale <0.125, 0.118, 1> rotate <2.3, 1.1, 0> }
 #declare P_WoodGrain6A = pigment { wood turbulence <0.026, 0.059, 0.315> octaves 4 scale <0.156, 0.179, 1> rotate <3.7, -0.9, 0> }
 #declare P_WoodGrain6B = pigment { wood turbulence <0.034, 0.020, 0.294> octaves 5 scale <0.132, 0.146, 1> rotate <2.4, -0.3, 0> }
 #declare P_WoodGrain7A = pigment { wood turbulence <0.028, 0.027, 0.156> octaves 3 scale <0.095, 0.081, 1> rotate <3.0, 1.4, 0> }
-#declare P_WoodGrain7B = pigment { bozo turbulence 0.06 scale <0.032, 0.022, 1.07> }
+#declare P_WoodGrain7B = pigment { bozo turbulence 0.06 scale <0.015, 0.015, 100.000> }
 #declare P_WoodGrain8A = pigment { wood turbulence <0.036, 0.027, 0.263> octaves 5 scale <0.159, 0.140, 1> rotate <1.8, 1.4, 0> }
 #declare P_WoodGrain8B = pigment { wood turbulence <0.058, 0.029, 0.353> octaves 3 scale <0.087, 0.079, 1> rotate <2.8, 1.3, 0> }
 #declare P_WoodGrain9A = pigment { wood turbulence <0.039, 0.040, 0.173> octaves 4 scale <0.152, 0.158, 1> rotate <2.8, 1.8, 0> }
@@ -55,7 +55,7 @@
 #declare P_WoodGrain10B = pigment { wood turbulence <0.028, 0.055, 0.298> octaves 5 scale <0.078, 0.063, 1> rotate <2.7, -0.3, 0> }
 #declare P_WoodGrain11A = pigment { wood turbulence <0.024, 0.034, 0.158> octaves 3 scale <0.068, 0.056, 1> rotate <2.7, 1.3, 0> }
 #declare P_WoodGrain11B = pigment { wood turbulence <0.052, 0.045, 0.346> octaves 3 scale <0.087, 0.097, 1> rotate <2.3, -0.5, 0> }
-#declare P_WoodGrain12A = pigment { bozo turbulence 0.04 scale <0.038, 0.032, 1.78> }
+#declare P_WoodGrain12A = pigment { bozo turbulence 0.04 scale <0.477, 0.050, 0.050> }
 #declare P_WoodGrain12B = pigment { wood turbulence <0.024, 0.041, 0.319> octaves 3 scale <0.081, 0.076, 1> rotate <2.9, -0.3, 0> }
 #declare P_WoodGrain13A = pigment { wood turbulence <0.054, 0.044, 0.161> octaves 5 scale <0.132, 0.139, 1> rotate <2.2, -2.6, 0> }
 #declare P_WoodGrain13B = pigment { wood turbulence <0.035, 0.056, 0.278> octaves 5 scale <0.134, 0.130, 1> rotate <2.2, -0.5, 0> }

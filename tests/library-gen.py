@@ -504,6 +504,54 @@ def texture_finish(fam, p):
     return k, FINISH.get(fam, FINISH["granite"]) % amb
 
 
+# The bozo grains of woods.inc (a pigment of the pattern's own colours,
+# for a map of woodmaps.inc to colour): how many bands of the default
+# colour map a row of the sample square crosses (across x) and a column
+# (along z), 64 pixels to the unit, the mean over 36 squares of POV-Ray's
+# render of its own definition moved about the pattern
+# (a 6 x 6 grid of tests/library-sample.awk's squares, the pigment moved
+# by <3.37 k, 0, 5.13 k> on the k-th; a run is a stretch of one colour).
+# Their grain runs along z (7B, 4B) or along x (12A).
+GRAIN_RUNS = {
+    "P_WoodGrain4B": (35.3, 2.1),
+    "P_WoodGrain7B": (42.2, 1.0),
+    "P_WoodGrain12A": (3.3, 22.6),
+}
+# Bands of bozo's default colour map crossed by a line of 64 pixels to
+# the unit, at each scale of the pattern (no turbulence; POV-Ray, the
+# mean over 16 squares; scry gives the same within 0.2).  Finer than the
+# first the bands are under a pixel and the count stays near 40.
+BOZO_RUNS = ((0.015, 40.0), (0.02, 38.0), (0.025, 35.2), (0.03, 32.2), (0.04, 26.6),
+             (0.05, 22.6), (0.07, 16.7), (0.1, 12.2), (0.15, 8.6), (0.2, 6.7), (0.3, 4.75),
+             (0.5, 3.15), (0.8, 2.35), (1.0, 2.05), (2.0, 1.55), (4.0, 1.25), (8.0, 1.15))
+# The scale of a grain no band crosses within a square (or many squares).
+GRAIN_LONG = 100.0
+
+
+def bozo_scale(runs):
+    """The scale at which a line across the square crosses runs bands."""
+    if runs >= BOZO_RUNS[0][1]:
+        return BOZO_RUNS[0][0]
+    if runs <= BOZO_RUNS[-1][1]:
+        return GRAIN_LONG
+    for (s0, n0), (s1, n1) in zip(BOZO_RUNS, BOZO_RUNS[1:]):
+        if n1 <= runs <= n0:
+            f = (n0 - runs) / (n0 - n1)
+            return s0 * (s1 / s0) ** f  # the scales are spaced by ratios
+    raise ValueError(runs)
+
+
+def bozo_grain(name, r):
+    """A bozo grain of the measured band counts, fine across the grain and
+    long along it.  The pattern's y (the board's depth) is as fine as the
+    finer of the two."""
+    if name not in GRAIN_RUNS:
+        raise ValueError("%s: a bozo grain with no measured band counts (GRAIN_RUNS)" % name)
+    turb = r(0.02, 0.08)
+    sx, sz = (bozo_scale(n) for n in GRAIN_RUNS[name])
+    return "bozo turbulence %.2f scale <%.3f, %.3f, %.3f>" % (turb, sx, min(sx, sz), sz)
+
+
 def define(p):
     name, kind, fam = p["name"], p["kind"], family(p["name"])
     if kind.endswith(":hand"):
@@ -520,8 +568,7 @@ def define(p):
             if max(abs(a - b) for a, b in zip(p["mean"], WOOD_DEFAULT)) < 0.02:
                 return "#declare %s = pigment { %s }" % (name, pattern("wood", r))
             if p["mean"][1] > 2 * p["mean"][0] and p["mean"][1] > p["mean"][2]:
-                return "#declare %s = pigment { bozo turbulence %.2f scale <%.3f, %.3f, %.2f> }" % (
-                    name, r(0.02, 0.08), r(0.02, 0.04), r(0.02, 0.04), r(0.5, 2))
+                return "#declare %s = pigment { %s }" % (name, bozo_grain(name, r))
         if fam == "clouds" and p["file"] == "skies":
             k = 0.1 + 0.6 * COS45
         else:
