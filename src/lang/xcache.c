@@ -705,20 +705,25 @@ xc_result xc_eval(lang *L, int start, value *result, int *term) {
     if (!b || b->deprecated || !numeric_kind(b->val.kind)) return XC_NO;
     r.vals[i] = &b->val;
   }
-  value v = run(&r, e->root);
-  f->pos = e->end;
+  /* the entry, copied: the table may grow if anything the tree runs ever
+     compiles another expression */
+  const xentry done = *e;
+  e = NULL;
+  value v = run(&r, done.root);
+  f = &L->src.frames[L->src.n_frames - 1];
+  f->pos = done.end;
   /* what the parser would have seen last */
   L->cur_tok_sym = SYM_NONE;
-  L->prev_tok = e->prev_tok;
-  L->prev_loc = (srcloc){e->file, e->prev_at};
-  L->prev_tok_sym = e->prev_sym;
-  L->last_tok = e->last_tok;
-  L->last_loc = (srcloc){e->file, e->last_at};
-  L->last_tok_sym = e->last_sym;
-  if (e->n_idents) L->last_ident = e->idents[e->n_idents - 1];
+  L->prev_tok = done.prev_tok;
+  L->prev_loc = (srcloc){done.file, done.prev_at};
+  L->prev_tok_sym = done.prev_sym;
+  L->last_tok = done.last_tok;
+  L->last_loc = (srcloc){done.file, done.last_at};
+  L->last_tok_sym = done.last_sym;
+  if (done.n_idents) L->last_ident = done.idents[done.n_idents - 1];
   L->src.last = L->last_loc;
   if (L->aborted) return XC_FAIL;
   *result = v;
-  if (term) *term = e->term;
+  if (term) *term = done.term;
   return XC_DONE;
 }
