@@ -59,6 +59,7 @@ libscry_a_SOURCES = \
 	src/shapes/triangle.c src/shapes/triangle.h src/shapes/polygon.c \
 	src/shapes/polygon.h src/shapes/mesh.c src/shapes/mesh.h src/shapes/prism.c \
 	src/shapes/spline.c src/shapes/spline.h src/shapes/lathe.c src/shapes/sor.c \
+	src/shapes/ttf.c src/shapes/ttf.h src/shapes/text.c \
 	src/accel/bvh.c src/accel/bvh.h src/accel/bound.c src/accel/bound.h \
 	src/accel/grid.c src/accel/grid.h \
 	src/accel/hitbuf.c src/accel/hitbuf.h \
@@ -125,7 +126,7 @@ UNIT_TESTS = \
 	tests/unit/test_lighting tests/unit/test_aa tests/unit/test_camera \
 	tests/unit/test_implicit \
 	tests/unit/test_triangles tests/unit/test_csg tests/unit/test_textures \
-	tests/unit/test_bounds
+	tests/unit/test_bounds tests/unit/test_text
 check_PROGRAMS += $(UNIT_TESTS)
 UNIT_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS)
 UNIT_LDADD = $(SCRY_LIBS) $(CMOCKA_LIBS)
@@ -159,6 +160,8 @@ tests_unit_test_textures_CFLAGS = $(UNIT_CFLAGS)
 tests_unit_test_textures_LDADD = $(UNIT_LDADD)
 tests_unit_test_bounds_CFLAGS = $(UNIT_CFLAGS)
 tests_unit_test_bounds_LDADD = $(UNIT_LDADD)
+tests_unit_test_text_CFLAGS = $(UNIT_CFLAGS)
+tests_unit_test_text_LDADD = $(UNIT_LDADD)
 
 # The language cases (tests/lang/*.scn, each with its exact expected
 # output) and the regression scenes (tests/scenes/*.pov, each compared with

@@ -700,6 +700,25 @@ shape:
                      ast_list_join(ast_list_one(ast_block(L, AST_LIST, @3, 0,
                                                           NULL, NULL, $4)), $5)); }
 | K_SOR '{' OBJECT_ID object_mods '}'      { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
+/* text { ttf FONT STRING thickness, offset }: the four values (the font
+ * and the string are string expressions: a bare expression there would
+ * run into the thickness's sign), and a
+ * first item, an AST_LIST, that holds K_INTERNAL for text { internal N } */
+| K_TEXT '{' K_TTF string opt_comma string opt_comma expr opt_comma expr object_mods '}'
+    { $$ = ast_block(L, K_TEXT, @1, 4, (value[]){$4, $6, $8, $10},
+                     (srcloc[]){@4, @6, @8, @10},
+                     ast_list_join(ast_list_one(ast_block(L, AST_LIST, @3, 0,
+                                                          NULL, NULL,
+                                                          ast_list_empty())),
+                                   $11)); }
+| K_TEXT '{' K_INTERNAL expr opt_comma string opt_comma expr opt_comma expr object_mods '}'
+    { $$ = ast_block(L, K_TEXT, @1, 4, (value[]){$4, $6, $8, $10},
+                     (srcloc[]){@4, @6, @8, @10},
+                     ast_list_join(ast_list_one(ast_block(L, AST_LIST, @3, 0,
+                                                          NULL, NULL,
+                                                          ast_list_one(ast_new(L, K_INTERNAL, @3, 0, NULL, NULL)))),
+                                   $11)); }
+| K_TEXT '{' OBJECT_ID object_mods '}'     { $$ = ast_block(L, K_OBJECT, @1, 1, V1($3), L1(@3), $4); }
 ;
 
 %type <list> prism_kinds;

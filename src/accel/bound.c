@@ -268,6 +268,7 @@ static const double shape_cost[SHAPE_KIND_COUNT] = {
     [SHAPE_PRISM] = 40.0,
     [SHAPE_LATHE] = 100.0,
     [SHAPE_SOR] = 50.0,
+    [SHAPE_TEXT] = 60.0,
     [SHAPE_UNION] = 1.0,
     [SHAPE_INTERSECTION] = 1.0,
     [SHAPE_MERGE] = 1.0,

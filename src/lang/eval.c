@@ -16,6 +16,7 @@
 #include "parser.h"
 #include "shapes/mesh.h"
 #include "shapes/shape.h"
+#include "shapes/ttf.h"
 
 static const double DEG = 3.14159265358979323846 / 180.0;
 
@@ -432,6 +433,7 @@ static bool is_object_node(const ast *n) {
   case K_PRISM:
   case K_LATHE:
   case K_SOR:
+  case K_TEXT:
   case K_MESH:
   case K_MESH2:
   case K_MERGE:
@@ -960,6 +962,87 @@ static object *eval_sor(lang *L, ast *node) {
   return o;
 }
 
+/* A string's characters as code points: UTF-8 where the bytes are
+ * UTF-8, any other byte as itself (Latin-1).  Returns how many. */
+static uint32_t decode_text(const vstring *s, uint32_t *codes) {
+  const unsigned char *p = (const unsigned char *)s->s;
+  uint32_t n = 0;
+  for (size_t i = 0; i < s->len;) {
+    unsigned c = p[i];
+    int more = c >= 0xF0 && c < 0xF8 ? 3 : c >= 0xE0 ? 2 : c >= 0xC0 ? 1 : 0;
+    if (c >= 0xF8) more = 0;
+    uint32_t code = more ? c & (0x3F >> more) : c;
+    bool ok = more && i + (size_t)more < s->len;
+    for (int k = 1; ok && k <= more; k++) {
+      if ((p[i + k] & 0xC0) != 0x80) ok = false;
+      code = code << 6 | (p[i + k] & 0x3F);
+    }
+    if (!ok) code = c, more = 0;
+    codes[n++] = code;
+    i += 1 + (size_t)more;
+  }
+  return n;
+}
+
+/* text { ttf FONT STRING thickness, offset } (reference 3.4.5.1.16; commas
+ * anywhere between the four), or
+ * text { internal N ... }, which names the fonts POV-Ray builds in by
+ * their files (0 povlogo, 1 timrom, 2 cyrvetic, 3 crystal; others 0).
+ * The font is looked for where an include file would be. */
+static object *eval_text(lang *L, ast *node) {
+  static const char *const internal[] = {"povlogo.ttf", "timrom.ttf",
+                                         "cyrvetic.ttf", "crystal.ttf"};
+  const char *name;
+  ast *kinds = node->kids->kids;
+  if (kinds && kinds->kind == K_INTERNAL) {
+    long k = value_to_long(expr_get_float(L, &node->v[0], node->vloc[0],
+                                          "the number of an internal font"));
+    name = internal[k >= 0 && k < 4 ? k : 0];
+  } else {
+    name = expr_get_string(L, &node->v[0], node->vloc[0], "the font's file")->s;
+  }
+  const vstring *str =
+      expr_get_string(L, &node->v[1], node->vloc[1], "the text's string");
+  double thickness =
+      expr_get_float(L, &node->v[2], node->vloc[2], "the thickness of a text");
+  vec3 offset =
+      expr_get_vec3(L, &node->v[3], node->vloc[3], "the offset of a text");
+  if (L->opt->no_file_access) {
+    diag_error(node->loc, "reading font files is turned off");
+    return NULL;
+  }
+  char *path = evtex_find_file(L, name);
+  const char *base = strrchr(name, '/');
+  if (!path && !strchr(base ? base : name, '.')) {
+    /* as POV-Ray does, a name without an extension is also a .ttf */
+    char *ttf = xmalloc(strlen(name) + 5);
+    strcpy(ttf, name), strcat(ttf, ".ttf");
+    path = evtex_find_file(L, ttf);
+    free(ttf);
+  }
+  if (!path) {
+    diag_error(node->loc,
+               "cannot find the font file '%s' (looked in the scene's "
+               "folder, the +L folders and scry's include folder)",
+               name);
+    return NULL;
+  }
+  char err[512];
+  ttf_font *f = ttf_load(path, err, sizeof err);
+  free(path);
+  if (!f) {
+    diag_error(node->loc, "%s", err);
+    return NULL;
+  }
+  uint32_t *codes = xmalloc((str->len ? str->len : 1) * sizeof *codes);
+  uint32_t n = decode_text(str, codes);
+  object *o = text_new(L->mem, f, codes, n, thickness, offset, err, sizeof err);
+  if (!o) diag_error(node->loc, "font '%s': %s", name, err);
+  free(codes);
+  ttf_free(f);
+  return o;
+}
+
 static object *eval_shape(lang *L, ast *node) {
   switch (node->kind) {
   case K_SPHERE: {
@@ -1033,6 +1116,7 @@ static object *eval_shape(lang *L, ast *node) {
   case K_PRISM: return eval_prism(L, node);
   case K_LATHE: return eval_lathe(L, node);
   case K_SOR: return eval_sor(L, node);
+  case K_TEXT: return eval_text(L, node);
   /* built while they were read (lang/eval_mesh.c) */
   case K_MESH:
   case K_MESH2: return mesh_own_mods(L, node);

@@ -767,7 +767,7 @@ static bool readable(const char *path) {
 
 /* An image file is looked for where an include file would be: the scene's
  * folder, each +L path, the installed include folder. */
-static char *find_image(lang *L, const char *name) {
+char *evtex_find_file(lang *L, const char *name) {
   if (name[0] == '/') return readable(name) ? xstrdup(name) : NULL;
   const char *dirs[66];
   int n = 0;
@@ -792,7 +792,7 @@ static const image_data *load_image(lang *L, const value *name, srcloc at,
     return NULL;
   }
   const vstring *s = expr_get_string(L, name, at, "the image file's name");
-  char *path = find_image(L, s->s);
+  char *path = evtex_find_file(L, s->s);
   if (!path) {
     diag_error(at, "cannot find the image file '%s'", s->s);
     return NULL;

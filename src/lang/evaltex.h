@@ -50,4 +50,9 @@ bool evtex_can_layer(const texture *below, const texture *top, srcloc at);
  * space (gamma is known only then). */
 void evtex_finish_scene(struct lang *L);
 
+/* A data file (an image, a font) looked for where an include file would
+ * be: the scene's folder, each +L path, the installed include folder.
+ * The path found (malloc'd), NULL when there is none. */
+char *evtex_find_file(struct lang *L, const char *name);
+
 #endif

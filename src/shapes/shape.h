@@ -48,6 +48,7 @@ typedef struct hit {
   X(PRISM, "Prism")                                                            \
   X(LATHE, "Lathe")                                                            \
   X(SOR, "Sor")                                                                \
+  X(TEXT, "Text")                                                              \
   X(UNION, "CSG Union")                                                        \
   X(INTERSECTION, "CSG Intersection")                                          \
   X(MERGE, "CSG Merge")
@@ -133,7 +134,7 @@ extern const shape_ops union_ops, intersection_ops, merge_ops;
 extern const shape_ops cylinder_ops, cone_ops, disc_ops, quadric_ops;
 extern const shape_ops torus_ops, poly_ops, superellipsoid_ops, ovus_ops;
 extern const shape_ops triangle_ops, smooth_triangle_ops, polygon_ops;
-extern const shape_ops mesh_ops, prism_ops, lathe_ops, sor_ops;
+extern const shape_ops mesh_ops, prism_ops, lathe_ops, sor_ops, text_ops;
 
 /* The largest number of hits one ray collects from one object for CSG; a
  * ray crossing more surfaces than this in one object loses the farthest. */
@@ -172,6 +173,14 @@ object *prism_new(arena *a, double y1, double y2, bool conic, spline_kind kind,
 object *lathe_new(arena *a, spline_kind kind, const double *ry,
                   uint32_t n_points);
 object *quadric_new(arena *a, const double coef[10]);
+/* text: the n characters (Unicode code points) of a string in font f,
+ * laid out as POV-Ray lays them out (text.c), extruded from z = 0 to
+ * thickness, each glyph k moved by k times offset's x and y.  NULL with
+ * a message in err when a glyph's data are broken. */
+struct ttf_font;
+object *text_new(arena *a, const struct ttf_font *f, const uint32_t *codes,
+                 uint32_t n, double thickness, vec3 offset, char *err,
+                 size_t err_size);
 /* torus { major, minor }: about the y axis (radii taken as |r|). */
 object *torus_new(arena *a, double major, double minor);
 /* poly, cubic (order 3) and quartic (order 4): coef holds
