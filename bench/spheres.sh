@@ -6,6 +6,10 @@
 #
 #   bench/spheres.sh [SCRY]       default SCRY: src/scry
 #   RUNS=5 N=10000 W=800 H=600 bench/spheres.sh
+#   BONDS=1 bench/spheres.sh      the spheres in a chain, each joined to
+#                                 the next by a cylinder (N spheres and
+#                                 N - 1 cylinders, the shape of a
+#                                 molecular viewer's export)
 #
 # Absolute times on a shared machine are noise; the ratio, measured
 # side by side, is the result.
@@ -21,7 +25,7 @@ trap 'rm -rf "$tmp"' EXIT
 
 # The scene: spheres scattered by a fixed linear congruential generator
 # (the same file on every run and machine), a floor, two lights.
-awk -v n="$n" 'BEGIN {
+awk -v n="$n" -v bonds="${BONDS:-0}" 'BEGIN {
   print "#version 3.7;"
   print "global_settings { assumed_gamma 1.0 }"
   print "camera { location <0, 40, -90> look_at <0, 0, 0> right x*4/3 angle 50 }"
@@ -35,8 +39,20 @@ awk -v n="$n" 'BEGIN {
     s = (s * 1103515245 + 12345) % 2147483648; r = s / 2147483648
     s = (s * 1103515245 + 12345) % 2147483648; c = s / 2147483648
     rad = 0.3 + r * 0.9
+    px = (x - 0.5) * 160; pz = (z - 0.5) * 120 + 20
+    if (bonds && i > 0) {
+      # a chain, as the bonds of a molecule are short: a random step from the
+      # atom before, kept inside the area of the floor
+      px = lx + (x - 0.5) * 4; pz = lz + (z - 0.5) * 4
+      if (px < -80 || px > 80) px = lx - (x - 0.5) * 4
+      if (pz < -40 || pz > 80) pz = lz - (z - 0.5) * 4
+    }
     printf "sphere { <%.4f, %.4f, %.4f>, %.4f pigment { rgb <%.3f, %.3f, %.3f> } finish { phong 0.5 } }\n",
-      (x - 0.5) * 160, rad, (z - 0.5) * 120 + 20, rad, 0.3 + 0.7 * c, 0.3 + 0.7 * (1 - c), 0.6
+      px, rad, pz, rad, 0.3 + 0.7 * c, 0.3 + 0.7 * (1 - c), 0.6
+    if (bonds && i > 0)
+      printf "cylinder { <%.4f, %.4f, %.4f>, <%.4f, %.4f, %.4f>, 0.15 pigment { rgb 0.7 } }\n",
+        lx, lr, lz, px, rad, pz
+    lx = px; lr = rad; lz = pz
   }
 }' > "$tmp/spheres.pov"
 
@@ -50,7 +66,9 @@ median_time() {
   done | sort -n | awk '{ t[NR] = $1 } END { print t[int((NR + 1) / 2)] }'
 }
 
-echo "scene: $n spheres, ${w}x${h}, no anti-aliasing, median of $runs runs"
+what="$n spheres"
+[ "${BONDS:-0}" = 0 ] || what="$n spheres and $((n - 1)) cylinders"
+echo "scene: $what, ${w}x${h}, no anti-aliasing, median of $runs runs"
 t_scry=$(median_time "$scry" --quiet +W"$w" +H"$h" +WT2 +O"$tmp/scry.png" "$tmp/spheres.pov")
 printf 'scry    %8.3f s\n' "$t_scry"
 if command -v povray >/dev/null; then
