@@ -10,6 +10,9 @@
 #   bench/embree.sh
 #   TRIS=200000 W=960 H=540 THREADS=2 bench/embree.sh
 #
+# SCRY_BINARY_BVH=1 bench/embree.sh measures scry's binary traversal of
+# the mesh hierarchy instead of the default four-wide one.
+#
 # Embree is a benchmark-only dependency (apt-get install libembree-dev);
 # without it this says so and measures scry alone.  Needs the tree built
 # (make): it links libscry.a.  Absolute times on a shared machine are

@@ -754,6 +754,187 @@ bool bvh_traverse(const bvh_node *nodes, const ray *r, double tmin, double tmax,
   }
 }
 
+/* ---- The wide form ------------------------------------------------- */
+
+/* The children of binary node i as wide children: its own two, each
+ * replaced by its two when it is an inner node (up to four in all). */
+static int gather(const bvh_node *nodes, uint32_t i, uint32_t out[4]) {
+  int n = 0;
+  for (uint32_t k = 0; k < 2; k++) {
+    uint32_t c = nodes[i].first + k;
+    if (nodes[c].count) {
+      out[n++] = c;
+    } else {
+      out[n++] = nodes[c].first;
+      out[n++] = nodes[c].first + 1;
+    }
+  }
+  return n;
+}
+
+typedef struct wide_build {
+  const bvh_node *nodes;
+  bvh4_node *out;
+  uint32_t n, cap;
+} wide_build;
+
+/* The wide node of binary inner node i, its subtree after it; returns
+ * its index. */
+static uint32_t fold(wide_build *w, uint32_t i) {
+  if (w->n == w->cap) {
+    w->cap = w->cap ? 2 * w->cap : 64;
+    w->out = xrealloc(w->out, (size_t)w->cap * sizeof *w->out);
+  }
+  uint32_t me = w->n++;
+  uint32_t kids[4];
+  int n = gather(w->nodes, i, kids);
+  bvh4_node node;
+  memset(&node, 0, sizeof node);
+  node.n = (uint32_t)n;
+  for (int k = 0; k < 4; k++) {
+    /* an empty slot: a box no ray meets (lo > hi) */
+    for (int a = 0; a < 3; a++)
+      node.lo[a][k] = INFINITY, node.hi[a][k] = -INFINITY;
+  }
+  for (int k = 0; k < n; k++) {
+    const bvh_node *c = &w->nodes[kids[k]];
+    for (int a = 0; a < 3; a++)
+      node.lo[a][k] = c->lo[a], node.hi[a][k] = c->hi[a];
+    node.count[k] = c->count;
+    node.child[k] = c->count ? c->first : 0;
+  }
+  for (int k = 0; k < n; k++)
+    if (!node.count[k]) node.child[k] = fold(w, kids[k]);
+  w->out[me] = node;
+  return me;
+}
+
+bvh4_node *bvh4_collapse(const bvh_node *nodes, uint32_t n_nodes,
+                         uint32_t *n_out) {
+  *n_out = 0;
+  if (!nodes || nodes[0].count) return NULL;
+  /* a wide node per binary inner node at most: half the nodes */
+  wide_build w = {nodes, NULL, 0, n_nodes / 2 + 1};
+  w.out = xmalloc((size_t)w.cap * sizeof *w.out);
+  fold(&w, 0);
+  *n_out = w.n;
+  return w.out;
+}
+
+/* box_entry of child k of a wide node: the same operations in the same
+ * order as box_entry's, so the same answer. */
+static inline double wide_entry(const bvh4_node *n, int k, const slab_ray *s,
+                                const int neg[3], double tmin, double tmax) {
+  for (int a = 0; a < 3; a++) {
+    double near = neg[a] ? n->hi[a][k] : n->lo[a][k];
+    double far = neg[a] ? n->lo[a][k] : n->hi[a][k];
+    double t0 = (near - s->o[a]) * s->inv[a];
+    double t1 = (far - s->o[a]) * s->inv[a] * BOX_FAR_ROUNDING;
+    tmin = t0 > tmin ? t0 : tmin;
+    tmax = t1 < tmax ? t1 : tmax;
+  }
+  return tmin > tmax ? INFINITY : tmin;
+}
+
+/* wide_entry of the four children (empty slots give INFINITY), in two
+ * pairs of SSE2 lanes where there are. */
+static inline void wide_entries(const bvh4_node *n, const slab_ray *s,
+                                const int neg[3], double tmin, double tmax,
+                                double t[4]) {
+#ifdef __SSE2__
+  const __m128d round = _mm_set1_pd(BOX_FAR_ROUNDING);
+  for (int h = 0; h < 4; h += 2) {
+    __m128d lo = _mm_set1_pd(tmin), hi = _mm_set1_pd(tmax);
+    for (int a = 0; a < 3; a++) {
+      const float *nb = neg[a] ? &n->hi[a][h] : &n->lo[a][h];
+      const float *fb = neg[a] ? &n->lo[a][h] : &n->hi[a][h];
+      __m128d o = _mm_set1_pd(s->o[a]), inv = _mm_set1_pd(s->inv[a]);
+      __m128d near =
+          _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64((const __m128i *)nb)));
+      __m128d far =
+          _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64((const __m128i *)fb)));
+      __m128d t0 = _mm_mul_pd(_mm_sub_pd(near, o), inv);
+      __m128d t1 = _mm_mul_pd(_mm_mul_pd(_mm_sub_pd(far, o), inv), round);
+      lo = _mm_max_pd(t0, lo);
+      hi = _mm_min_pd(t1, hi);
+    }
+    __m128d miss = _mm_cmpgt_pd(lo, hi);
+    __m128d r = _mm_or_pd(_mm_and_pd(miss, _mm_set1_pd(INFINITY)),
+                          _mm_andnot_pd(miss, lo));
+    _mm_storeu_pd(&t[h], r);
+  }
+#else
+  for (int k = 0; k < 4; k++) t[k] = wide_entry(n, k, s, neg, tmin, tmax);
+#endif
+}
+
+bool bvh4_traverse(const bvh4_node *nodes, const ray *r, double tmin,
+                   double tmax, bvh_leaf_fn leaf, void *ctx) {
+  slab_ray s = {{r->o.x, r->o.y, r->o.z}, {0}, {0}, {0}};
+  double d[3] = {r->d.x, r->d.y, r->d.z};
+  int neg[3];
+  for (int a = 0; a < 3; a++) {
+    s.inv[a] = 1.0 / d[a];
+    neg[a] = signbit(s.inv[a]) != 0;
+  }
+  /* entries waiting: a wide node or a leaf, with the distance at which
+     the ray enters its box */
+  struct {
+    uint32_t node;
+    uint16_t count;
+    double t;
+  } stack[3 * BVH_STACK];
+  int sp = 0;
+  bool found = false;
+  uint64_t tests = 0;
+  uint32_t node = 0;
+  for (;;) {
+    const bvh4_node *n = &nodes[node];
+    double t[4];
+    int order[4], m = 0;
+    tests += n->n;
+    wide_entries(n, &s, neg, tmin, tmax, t);
+    for (int k = 0; k < (int)n->n; k++) {
+      if (t[k] == INFINITY) continue;
+      /* insertion by entry distance, nearest first */
+      int j = m++;
+      while (j > 0 && t[order[j - 1]] > t[k]) order[j] = order[j - 1], j--;
+      order[j] = k;
+    }
+    /* the farther ones wait, the nearest is next */
+    for (int j = m - 1; j >= 1; j--) {
+      int k = order[j];
+      if (sp < 3 * BVH_STACK) {
+        stack[sp].node = n->child[k];
+        stack[sp].count = n->count[k];
+        stack[sp].t = t[k];
+        sp++;
+      }
+    }
+    uint32_t next = 0;
+    uint16_t count = 0;
+    bool have = m > 0;
+    if (have) next = n->child[order[0]], count = n->count[order[0]];
+    /* leaves are run at once; then the stack, skipping what lies beyond
+       the nearest hit so far */
+    for (;;) {
+      if (have && count) {
+        if (leaf(ctx, next, count, &tmax)) found = true;
+        have = false;
+      }
+      if (have) break;
+      if (sp == 0) {
+        count_box_tests(tests);
+        return found;
+      }
+      sp--;
+      if (found && stack[sp].t > tmax) continue;
+      next = stack[sp].node, count = stack[sp].count, have = true;
+    }
+    node = next;
+  }
+}
+
 /* The scene's leaves: objects, with the tie rule of hit_before. */
 typedef struct object_leaf {
   const bvh *b;

@@ -67,6 +67,27 @@ typedef bool (*bvh_leaf_fn)(void *ctx, uint32_t first, uint32_t count,
 bool bvh_traverse(const bvh_node *nodes, const ray *r, double tmin, double tmax,
                   bvh_leaf_fn leaf, void *ctx);
 
+/* The same hierarchy with four children a node (the binary one with
+ * every other level folded in), their boxes side by side for the SIMD
+ * box test.  child[k]: a wide node's index, or for a leaf (count[k] > 0)
+ * its first item; slots past n are empty. */
+typedef struct bvh4_node {
+  float lo[3][4], hi[3][4];
+  uint32_t child[4];
+  uint16_t count[4];
+  uint32_t n;
+} bvh4_node;
+
+/* The wide form of a binary hierarchy of n_nodes nodes (nodes[0] its
+ * root; NULL for a hierarchy that is one leaf); *n_out its nodes. */
+bvh4_node *bvh4_collapse(const bvh_node *nodes, uint32_t n_nodes,
+                         uint32_t *n_out);
+
+/* bvh_traverse on the wide form: the same boxes tested with the same
+ * arithmetic, children visited nearest first. */
+bool bvh4_traverse(const bvh4_node *nodes, const ray *r, double tmin,
+                   double tmax, bvh_leaf_fn leaf, void *ctx);
+
 typedef struct bvh {
   bvh_node *nodes;
   uint32_t n_nodes;

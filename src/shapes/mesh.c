@@ -126,6 +126,7 @@ static bool mesh_intersect(const object *o, const ray *r, double tmin,
   if (!d->n_tris) return false;
   mesh_walk w = {.d = d, .tmin = near_limit(r, tmin), .nearest = h};
   tri_ray_setup(&w.tr, r);
+  if (d->wide) return bvh4_traverse(d->wide, r, w.tmin, tmax, leaf_nearest, &w);
   return bvh_traverse(d->nodes, r, w.tmin, tmax, leaf_nearest, &w);
 }
 
@@ -668,6 +669,11 @@ static void take_arrays(arena *a, mesh_data *d, mesh_build *b) {
       b->fuv_is_f ? d->tri : keep(a, b->fuv, (size_t)b->n_f * sizeof *b->fuv);
   d->tri_tex = keep(a, b->ft, (size_t)b->n_f * sizeof *b->ft);
   if (d->nodes) arena_own(a, d->nodes);
+  if (d->nodes && getenv("SCRY_BINARY_BVH") == NULL) {
+    uint32_t n_wide;
+    d->wide = bvh4_collapse(d->nodes, d->n_nodes, &n_wide);
+    if (d->wide) arena_own(a, d->wide);
+  }
   b->v = NULL, b->n = NULL, b->uv = NULL, b->f = NULL, b->fn = NULL;
   b->fuv = NULL, b->ft = NULL;
   b->fn_is_f = b->fuv_is_f = false;

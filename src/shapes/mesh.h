@@ -38,6 +38,7 @@ typedef struct mesh_data {
   int32_t (*tri_tex)[3]; /* texture indices ([0] < 0: the object's own;
                             [1] < 0: one texture); NULL: none */
   bvh_node *nodes;
+  bvh4_node *wide; /* the same, four children a node (NULL: one leaf) */
   uint32_t n_nodes;
   bbox box;
   vec3 inside; /* unit; the direction of the inside test, when solid */
