@@ -12,14 +12,15 @@
 # bench/results/accel.png (render time against N, log-log).
 #
 #   bench/accel.sh [SCRY]      default SCRY: src/scry
-#   MAX=100000 NONE_MAX=1000 W=320 H=240 bench/accel.sh
+#   MAX=10000000 NONE_MAX=1000 W=320 H=240 bench/accel.sh   (the defaults;
+#   the 10,000,000 scene takes about four minutes and 5 GB)
 #
 # Absolute times on a shared machine are noise; the growth curves and the
 # ratios between the structures, measured side by side, are the result.
 set -e
 top=$(cd "$(dirname "$0")/.." && pwd)
 scry=${1:-$top/src/scry}
-max=${MAX:-100000}
+max=${MAX:-10000000}
 none_max=${NONE_MAX:-1000}
 w=${W:-320}
 h=${H:-240}
