@@ -679,12 +679,24 @@ static bool numeric_kind(int k) {
   return k == VAL_FLOAT || k == VAL_VECTOR || k == VAL_COLOUR;
 }
 
+/* Whether the directive at f's position can run again: in a macro's
+ * body or inside a #while or #for.  Elsewhere (the straight lines of a
+ * file, which may hold millions of declarations) compiling would only
+ * cost memory. */
+static bool repeats(const lang *L, const frame *f) {
+  if (f->kind == FRAME_MACRO) return true;
+  for (uint32_t i = f->cond_base; i < L->src.n_conds; i++)
+    if (L->src.conds[i].kind == COND_WHILE || L->src.conds[i].kind == COND_FOR)
+      return true;
+  return false;
+}
+
 xc_result xc_eval(lang *L, int start, value *result, int *term) {
   if (L->pending_token || L->aborted || L->n_fns || L->src.n_frames == 0 ||
       diag_too_many())
     return XC_NO;
   frame *f = &L->src.frames[L->src.n_frames - 1];
-  if (f->pos >= f->end) return XC_NO;
+  if (f->pos >= f->end || !repeats(L, f)) return XC_NO;
   xentry *e = entry(L, f->file->id, f->pos, start);
   xcache *c = L->xc;
   if (!e->start) {
