@@ -17,6 +17,9 @@
 /* A ray with |d.y| below this (relative to |d|) is taken as level, as
  * POV-Ray does with its EPSILON. */
 #define LATHE_LEVEL 1e-10
+/* A point this close to the axis has no azimuth: its normal is taken
+ * along the axis instead of dividing by its distance from it. */
+#define LATHE_ON_AXIS 1e-12
 
 typedef struct lathe {
   uint32_t n;
@@ -146,7 +149,7 @@ static vec3 lathe_normal(const object *o, vec3 p, const hit *h) {
   double s = param_at(c, rho, p.y);
   double dr = curve_slope(c, 0, s), dy = curve_slope(c, 1, s);
   double k = c->flip ? -1 : 1;
-  if (rho < 1e-12) return v3(0, k * -dr, 0);
+  if (rho < LATHE_ON_AXIS) return v3(0, k * -dr, 0);
   /* (dy, -dr) in the (r, y) plane, turned to the point's azimuth */
   return v3(k * dy * p.x / rho, -k * dr, k * dy * p.z / rho);
 }
@@ -202,7 +205,7 @@ object *lathe_new(arena *a, spline_kind kind, const double *ry,
   }
   /* each segment's normal faces out of the solid: the point just off its
      middle along the normal is outside */
-  double eps = 1e-7 * fmax(l->r_max, l->y_hi - l->y_lo);
+  double eps = OUTLINE_SIDE_PROBE * fmax(l->r_max, l->y_hi - l->y_lo);
   for (uint32_t i = 0; i < l->n; i++) {
     curve *c = &l->cv[i];
     double dr = curve_slope(c, 0, 0.5), dy = curve_slope(c, 1, 0.5);

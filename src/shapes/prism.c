@@ -20,6 +20,13 @@
 #define PRISM_TOLERANCE 1e-4
 /* A ray this close to parallel to a wall or cap never meets it. */
 #define PRISM_PARALLEL 1e-10
+/* Newton's search for a curve's parameter nearest a point stops when a
+ * step moves the parameter (in [0, 1]) less than this: far below any
+ * visible distance, a little above rounding. */
+#define PRISM_PARAM_STEP 1e-14
+/* Two spline points this close in x and in z are the same point, which
+ * closes a sub-prism (POV-Ray's closing test). */
+#define PRISM_SAME_POINT 1e-10
 
 typedef struct edge {
   double ax, az, ex, ez; /* start and run (end - start) in the x-z plane */
@@ -213,7 +220,7 @@ static double nearest_s(const curve *c, double x, double z) {
     double g = ex * tx + ez * tz, dg = tx * tx + tz * tz + ex * ax + ez * az;
     if (dg == 0) break;
     double next = fmin(1, fmax(0, s - g / dg));
-    if (fabs(next - s) < 1e-14) break;
+    if (fabs(next - s) < PRISM_PARAM_STEP) break;
     s = next;
   }
   return s;
@@ -292,7 +299,7 @@ bool prism_set_open(object *o) {
  * middle of the segment along the normal must be outside the outline. */
 static void orient_segments(prism *p) {
   double size = fmax(p->hi_x - p->lo_x, p->hi_z - p->lo_z);
-  double eps = 1e-7 * (size > 0 ? size : 1);
+  double eps = OUTLINE_SIDE_PROBE * (size > 0 ? size : 1);
   for (uint32_t i = 0; i < p->n; i++) {
     edge *e = &p->e[i];
     double len = sqrt(e->ex * e->ex + e->ez * e->ez);
@@ -320,10 +327,10 @@ static void bound_curve(prism *p, const curve *c) {
   p->lo_z = fmin(p->lo_z, lo), p->hi_z = fmax(p->hi_z, hi);
 }
 
-/* POV-Ray's closing test: the same point to 1e-10. */
+/* POV-Ray's closing test: the same point to PRISM_SAME_POINT. */
 static bool same_point(const double *xz, uint32_t i, uint32_t j) {
-  return fabs(xz[2 * i] - xz[2 * j]) < 1e-10 &&
-         fabs(xz[2 * i + 1] - xz[2 * j + 1]) < 1e-10;
+  return fabs(xz[2 * i] - xz[2 * j]) < PRISM_SAME_POINT &&
+         fabs(xz[2 * i + 1] - xz[2 * j + 1]) < PRISM_SAME_POINT;
 }
 
 /* The curved segments of the spline through the points (POV-Ray's

@@ -85,6 +85,12 @@ typedef struct shape_ops {
   void *(*copy)(arena *a, const void *shape);
 } shape_ops;
 
+/* Extruded and turned outlines (prism, lathe, text) find which side of
+ * each segment is outside by testing a point this far off the segment's
+ * middle, relative to the outline's size: far enough to be off the curve
+ * in doubles, near enough to stay clear of the outline's other parts. */
+#define OUTLINE_SIDE_PROBE 1e-7
+
 /* An oriented box: the points q with lo[i] <= axis[i] . q <= hi[i] for
  * the three orthonormal axes. */
 typedef struct shape_frame {

@@ -302,7 +302,7 @@ static void add_segment(text_builder *b, const ttf_segment *s) {
  * the normal must be outside the glyph. */
 static void orient(text *t, const glyph *g) {
   double size = fmax(g->hi_x - g->lo_x, g->hi_y - g->lo_y);
-  double eps = 1e-7 * (size > 0 ? size : 1);
+  double eps = OUTLINE_SIDE_PROBE * (size > 0 ? size : 1);
   for (uint32_t i = g->first; i < g->first + g->n; i++) {
     piece *p = &t->p[i];
     double tx, ty;
