@@ -228,6 +228,37 @@ value expr_select(lang *L, value cond, value a, value b, srcloc at) {
   return expr_truth(c) ? a : b;
 }
 
+bool expr_is_constant(int keyword) {
+  switch (keyword) {
+  case K_PI:
+  case K_TRUE:
+  case K_YES:
+  case K_ON:
+  case K_FALSE:
+  case K_NO:
+  case K_OFF:
+  case K_X:
+  case K_Y:
+  case K_Z:
+  case K_T:
+  case K_U:
+  case K_V:
+  case K_VERSION:
+  case K_CLOCK:
+  case K_CLOCK_ON:
+  case K_INITIAL_CLOCK:
+  case K_FINAL_CLOCK:
+  case K_INITIAL_FRAME:
+  case K_FINAL_FRAME:
+  case K_FRAME_NUMBER:
+  case K_CLOCK_DELTA:
+  case K_IMAGE_WIDTH:
+  case K_IMAGE_HEIGHT:
+  case K_NOW: return true;
+  default: return false;
+  }
+}
+
 value expr_constant(lang *L, int keyword, srcloc at) {
   (void)at;
   static const double X[3] = {1, 0, 0}, Y[3] = {0, 1, 0}, Z[3] = {0, 0, 1};

@@ -18,6 +18,9 @@ struct lang;
 value expr_binary(struct lang *L, int op, value a, value b, srcloc at);
 value expr_unary(struct lang *L, int op, value a, srcloc at);
 value expr_member(struct lang *L, value a, int member, srcloc at);
+/* Whether keyword is one of the constants expr_constant gives (pi, x,
+ * true, clock, image_width...). */
+bool expr_is_constant(int keyword);
 value expr_constant(struct lang *L, int keyword, srcloc at);
 value expr_call(struct lang *L, int fn, srcloc at, ast_list args);
 /* <a, b, ...>: n floats into a vector of n components. */
@@ -33,8 +36,7 @@ value expr_colour_items(struct lang *L, value head, ast_list items, bool force);
 /* spline { ITEMS }: the kinds, spline identifiers and values read. */
 value expr_spline(struct lang *L, srcloc at, ast_list items);
 /* S(t) (kind_kw 0) or S(t, KIND): t's place is tat. */
-value expr_spline_at(struct lang *L, value s, value t, int kind_kw,
-                     srcloc tat);
+value expr_spline_at(struct lang *L, value s, value t, int kind_kw, srcloc tat);
 /* function { SPLINE }: a function of one parameter giving the points. */
 value expr_spline_function(struct lang *L, value s, srcloc at);
 

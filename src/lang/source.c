@@ -1573,6 +1573,7 @@ int source_take_vector(lang *L, double c[5], srcloc *at) {
 
 /* Tokens after which '<' compares instead of opening a vector. */
 bool source_ends_operand(int k) {
+  if (expr_is_constant(k)) return true;
   switch (k) {
   case VECTOR_LIT:
   case NUMBER:
@@ -1587,37 +1588,13 @@ bool source_ends_operand(int k) {
   case FUNCTION_ID:
   case FNPARAM_ID:
   case UNDEFINED_ELEM:
-  case K_X:
-  case K_Y:
-  case K_Z:
-  case K_T:
-  case K_U:
-  case K_V:
-  case K_PI:
-  case K_TRUE:
-  case K_FALSE:
-  case K_YES:
-  case K_NO:
-  case K_ON:
-  case K_OFF:
+  /* the members after '.' */
   case K_RED:
   case K_GREEN:
   case K_BLUE:
   case K_FILTER:
   case K_TRANSMIT:
-  case K_GRAY:
-  case K_VERSION:
-  case K_CLOCK:
-  case K_CLOCK_DELTA:
-  case K_CLOCK_ON:
-  case K_INITIAL_CLOCK:
-  case K_FINAL_CLOCK:
-  case K_INITIAL_FRAME:
-  case K_FINAL_FRAME:
-  case K_FRAME_NUMBER:
-  case K_IMAGE_WIDTH:
-  case K_IMAGE_HEIGHT:
-  case K_NOW: return true;
+  case K_GRAY: return true;
   default: return false;
   }
 }

@@ -182,37 +182,6 @@ static xnode *reject(xcomp *x) {
   return NULL;
 }
 
-static bool is_const_kw(int k) {
-  switch (k) {
-  case K_PI:
-  case K_TRUE:
-  case K_FALSE:
-  case K_YES:
-  case K_NO:
-  case K_ON:
-  case K_OFF:
-  case K_X:
-  case K_Y:
-  case K_Z:
-  case K_T:
-  case K_U:
-  case K_V:
-  case K_VERSION:
-  case K_CLOCK:
-  case K_CLOCK_DELTA:
-  case K_CLOCK_ON:
-  case K_INITIAL_CLOCK:
-  case K_FINAL_CLOCK:
-  case K_INITIAL_FRAME:
-  case K_FINAL_FRAME:
-  case K_FRAME_NUMBER:
-  case K_IMAGE_WIDTH:
-  case K_IMAGE_HEIGHT:
-  case K_NOW: return true;
-  default: return false;
-  }
-}
-
 /* The built-in functions of numbers and vectors (the grammar's num_fn);
  * those of strings never see a compiled argument, since strings are not
  * compiled. */
@@ -416,7 +385,7 @@ static xnode *primary(xcomp *x) {
   }
   case '<': return vector(x);
   default:
-    if (is_const_kw(k)) {
+    if (expr_is_constant(k)) {
       x->pos++;
       return node(x, XN_CONST, k, at, at, 0);
     }
