@@ -55,10 +55,26 @@ static double signed_unit(uint64_t *state) {
   return (double)(splitmix64(state) >> 11) / 4503599627370496.0 - 1.0;
 }
 
+/* The wave centres: POV-Ray's own, the unit vectors of its vector noise at
+ * <i, 0, 0>, measured (wave_centres.c) and divided by their length once.
+ * Their frequencies come from POV-Ray's linear congruential sequence,
+ * started where POV-Ray starts it.  Both match POV-Ray exactly, so ripples
+ * and waves are the same pixel for pixel although the noise is not. */
+static vec3 wave_centre[NOISE_WAVES_MAX];
+
+static void wave_centres_init(void) {
+  for (int i = 0; i < NOISE_WAVES_MAX; i++) {
+    const double *c = noise_pov_wave_centres[i];
+    double l = sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    wave_centre[i] = v3(c[0] / l, c[1] / l, c[2] / l);
+  }
+}
+
 void noise_init(void) {
   if (ready) return;
   uint64_t s = 0x5C7E5C7E2024ULL;
   for (int i = 0; i < TABLE_SIZE; i++) table[i] = signed_unit(&s);
+  wave_centres_init();
   ready = true;
 }
 
@@ -216,12 +232,9 @@ double noise_triangle_wave(double v) {
   return offset >= 0.5 ? 2.0 * (1.0 - offset) : 2.0 * offset;
 }
 
-/* The wave centres: unit vectors of the vector noise at <i, 0, 0>, as
- * POV-Ray places them (with our noise).  Their frequencies come from
- * POV-Ray's own linear congruential sequence, started where POV-Ray
- * starts it, so those match exactly. */
 vec3 noise_wave_source(int i) {
-  return v3_norm(noise_vector(v3(i, 0, 0)));
+  noise_init();
+  return wave_centre[i];
 }
 
 double noise_wave_frequency(int i) {

@@ -4,7 +4,9 @@
  * octave sums (turbulence: octaves, omega, lambda).  The random numbers
  * at the lattice points are scry's own (a hash of the lattice point into
  * a table of our own making), so noise patterns look the same in
- * character as POV-Ray's but are not the same pixel for pixel.
+ * character as POV-Ray's but are not the same pixel for pixel.  The
+ * wave centres of ripples and waves are the exception: they are
+ * POV-Ray's, measured (wave_centres.c), so those two patterns match.
  *
  * All functions are pure and thread-safe; noise_init() fills the tables
  * once and is called by the first user (it is cheap). */
@@ -64,11 +66,14 @@ double noise_cell_random(int ix, int iy, int iz, int k);
 double noise_cycloidal(double v);
 double noise_triangle_wave(double v);
 
-/* ripples and waves: the wave centres and their relative frequencies
- * (POV-Ray: global_settings number_of_waves, default 10). */
+/* ripples and waves: the wave centres (unit vectors) and their relative
+ * frequencies, both POV-Ray's (global_settings number_of_waves, default
+ * 10). */
 #define NOISE_WAVES_DEFAULT 10
 #define NOISE_WAVES_MAX     256
 vec3 noise_wave_source(int i);
+/* POV-Ray's measured centres before normalising (wave_centres.c) */
+extern const double noise_pov_wave_centres[NOISE_WAVES_MAX][3];
 double noise_wave_frequency(int i);
 
 #endif

@@ -7,9 +7,11 @@
 // its own random numbers, so the pixels are not POV-Ray's; the test
 // compares the character: each channel's mean and spread in each tile within
 // 8/255 of POV-Ray's.
-// Measured: per pixel 34.1% within 4/255, mean channel difference 15.5,
-// PSNR 19.6 dB; per tile, channel means within 5.3/255 and spreads
-// within 3.1/255.
+// The ripples and waves tiles are POV-Ray's pixel for pixel (their wave
+// centres are POV-Ray's; tex-waves.pov tests them exactly).
+// Measured: per pixel 44.2% within 4/255, mean channel difference 13.5,
+// PSNR 20.0 dB; per tile, channel means within 5.3/255 and spreads
+// within 1.9/255.
 #version 3.7;
 #include "tex-grid.inc"
 #default { finish { ambient 0.1 diffuse 0.8 phong 0.4 phong_size 20 } }

@@ -6,9 +6,10 @@
 // POV-Ray's lattice, blend, range and octave sums but its own random
 // numbers, so the pixels are not POV-Ray's; the test compares the
 // character: each channel's mean and spread in each tile within 8/255 of POV-Ray's.
-// Measured: per pixel 19.7% within 4/255, mean channel difference 30.3,
-// PSNR 14.1 dB; per tile, channel means within 4.5/255 and spreads
-// within 2.7/255 (over 200x200-pixel areas of one pattern: within 2.7).
+// The ripples tile is POV-Ray's pixel for pixel (tex-waves.pov).
+// Measured: per pixel 25.9% within 4/255, mean channel difference 29.0,
+// PSNR 14.2 dB; per tile, channel means within 4.5/255 and spreads
+// within 1.0/255 (over 200x200-pixel areas of one pattern: within 2.7).
 // Bozo has a smooth map here: its default map's sharp bands make a
 // tile's mean depend on the few features in it (test_textures checks
 // that map).

@@ -7,9 +7,10 @@
 // lattice, blend, range and octave sums but its own random numbers, so
 // the pixels are not POV-Ray's; the test compares the character: each
 // channel's mean and spread in each tile within 8/255 of POV-Ray's.
-// Measured: per pixel 34.0% within 4/255, mean channel difference 31.7,
+// The waves tile is POV-Ray's pixel for pixel (tex-waves.pov).
+// Measured: per pixel 40.1% within 4/255, mean channel difference 30.8,
 // PSNR 13.0 dB; per tile, channel means within 2.7/255 and spreads
-// within 1.2/255.
+// within 1.0/255.
 #version 3.7;
 #include "tex-grid.inc"
 object { Tile pigment { marble turbulence 0.8 scale 0.15 } At(0, 0) }

@@ -155,6 +155,26 @@ static void test_onion(void **state) {
   near(at(&p, 0, 0, 2.25), 0.25, T_EPS);
 }
 
+/* ripples and waves over POV-Ray's ten wave centres: the values POV-Ray
+ * 3.7's own pattern functions give at these points (function { pattern {
+ * ripples } } and so on, printed with #debug to 12 digits).  The first
+ * centre is POV-Ray's vector noise at the origin, made a unit vector. */
+static void test_ripples_waves(void **state) {
+  (void)state;
+  vec3 c0 = noise_wave_source(0);
+  near(c0.x, -0.604378213258, 1e-12);
+  near(c0.y, 0.492048408034, 1e-12);
+  near(c0.z, -0.626590248480, 1e-12);
+  pattern p = pat(PAT_RIPPLES);
+  near(at(&p, 0.3, 0.2, 0.1), 0.729252126974, 1e-12);
+  p.frequency = 3;
+  p.phase = 0.25;
+  near(at(&p, -1.7, 0.4, 2.5), 0.168250458330, 1e-12);
+  p = pat(PAT_WAVES);
+  near(at(&p, 0.3, 0.2, 0.1), 0.724810307741, 1e-12);
+  near(at(&p, -1.7, 0.4, 2.5), 0.372927083899, 1e-12);
+}
+
 /* leopard: ((sin x + sin y + sin z) / 3)^2. */
 static void test_leopard(void **state) {
   (void)state;
@@ -413,6 +433,7 @@ int main(void) {
       cmocka_unit_test(test_gradient),
       cmocka_unit_test(test_distance_patterns),
       cmocka_unit_test(test_onion),
+      cmocka_unit_test(test_ripples_waves),
       cmocka_unit_test(test_leopard),
       cmocka_unit_test(test_radial),
       cmocka_unit_test(test_spirals),
