@@ -769,10 +769,10 @@ static rgb shade_layers(const tracer *t, const hit *h, const texture *tex,
           (layer_reflection){rgb_mul(rho, filter), f->refl_exponent, f, ls.n};
     /* outside an image map used once the layer lets everything through */
     if (found) filter = rgb_mul(filter, pass);
-    if (rgb_max(filter) < s->adc_bailout) break;
+    if (rgb_max_abs(filter) < s->adc_bailout) break;
   }
   bool tir = false;
-  double trans_w = rgb_max(filter);
+  double trans_w = rgb_max_abs(filter);
   if (trans_w > s->adc_bailout) {
     /* the ray goes on through the top layer's normal, turned to face the
        ray if the bump turned it away */

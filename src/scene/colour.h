@@ -36,6 +36,11 @@ static inline rgb rgb_madd(rgb a, rgb b, double s) {
 static inline double rgb_max(rgb a) {
   return fmax(a.r, fmax(a.g, a.b));
 }
+/* the largest magnitude of the three (a negative filter or transmit lets
+ * "negative" light through, which still has to be traced) */
+static inline double rgb_max_abs(rgb a) {
+  return fmax(fabs(a.r), fmax(fabs(a.g), fabs(a.b)));
+}
 static inline double rgb_min(rgb a) {
   return a.r < a.g ? (a.r < a.b ? a.r : a.b) : (a.g < a.b ? a.g : a.b);
 }
