@@ -14,6 +14,7 @@
 struct arena_block {
   arena_block *prev;
   size_t size, used;
+  size_t mapped; /* bytes mapped for it (block_new), 0 if from malloc */
   _Alignas(16) unsigned char data[];
 };
 
@@ -58,19 +59,64 @@ char *xstrdup(const char *s) {
   return memcpy(xmalloc(n), s, n);
 }
 
-/* Blocks grow with the arena, to a quarter of what it holds (at most
- * ARENA_BLOCK_MAX): a scene arena of a million objects then takes a few
- * dozen blocks, and those of MEM_HUGE_MIN bytes or more are backed by
- * huge pages, which saves most of the page faults of filling it. */
+/* Blocks grow with the arena: 256 KB ones until it holds 1 MB, then
+ * huge-page-sized ones, a quarter of what it holds (at most
+ * ARENA_BLOCK_MAX).  Those are mapped on a huge-page boundary and asked
+ * to be backed by huge pages, so that filling an arena of a million
+ * objects faults a few dozen times instead of thousands (the faults, not
+ * the filling, were most of the time of building a big scene). */
 #define ARENA_BLOCK_MAX ((size_t)64 << 20)
+#define HUGE_PAGE       ((size_t)2 << 20)
+#define ARENA_HUGE_FROM ((size_t)1 << 20)
 
 static size_t block_size(const arena *a, size_t size) {
-  size_t bs = a->total / 4;
-  if (bs > ARENA_BLOCK_MAX) bs = ARENA_BLOCK_MAX;
-  if (bs < ARENA_BLOCK_BYTES) bs = ARENA_BLOCK_BYTES;
-  if (bs >= MEM_HUGE_MIN)
-    bs = (bs + MEM_HUGE_MIN - 1) & ~(size_t)(MEM_HUGE_MIN - 1);
+  size_t bs = ARENA_BLOCK_BYTES;
+  if (a->total >= ARENA_HUGE_FROM) {
+    bs = a->total / 4;
+    if (bs > ARENA_BLOCK_MAX) bs = ARENA_BLOCK_MAX;
+    bs = (bs + HUGE_PAGE - 1) & ~(HUGE_PAGE - 1);
+  }
   return size > bs ? size : bs;
+}
+
+/* A block for bs bytes: from malloc when small, else mapped on a huge
+ * page boundary (its header included in the first page). */
+static arena_block *block_new(size_t bs) {
+  size_t want = sizeof(arena_block) + bs;
+  arena_block *b = NULL;
+#if defined(MADV_HUGEPAGE) && defined(MAP_ANONYMOUS)
+  if (bs >= HUGE_PAGE) {
+    size_t len = (want + HUGE_PAGE - 1) & ~(HUGE_PAGE - 1);
+    unsigned char *p = mmap(NULL, len + HUGE_PAGE, PROT_READ | PROT_WRITE,
+                            MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) out_of_memory(bs);
+    /* keep the aligned len bytes, give back the rest */
+    size_t lead = (size_t)(-(uintptr_t)p & (HUGE_PAGE - 1));
+    if (lead) munmap(p, lead);
+    if (HUGE_PAGE - lead) munmap(p + lead + len, HUGE_PAGE - lead);
+    (void)madvise(p + lead, len, MADV_HUGEPAGE);
+    b = (arena_block *)(void *)(p + lead);
+    b->mapped = len;
+    b->size = len - sizeof *b;
+    return b;
+  }
+#endif
+  b = malloc(want);
+  if (!b) out_of_memory(bs);
+  b->mapped = 0;
+  b->size = bs;
+  return b;
+}
+
+static void block_free(arena_block *b) {
+  if (!b) return;
+#ifdef MAP_ANONYMOUS
+  if (b->mapped) {
+    munmap(b, b->mapped);
+    return;
+  }
+#endif
+  free(b);
 }
 
 void *arena_alloc(arena *a, size_t size) {
@@ -78,16 +124,13 @@ void *arena_alloc(arena *a, size_t size) {
   arena_block *b = a->head;
   if (!b || b->size - b->used < size) {
     size_t bs = block_size(a, size);
-    if (a->spare && bs == ARENA_BLOCK_BYTES) {
+    if (a->spare && a->spare->size >= bs) {
       b = a->spare;
       a->spare = NULL;
     } else {
-      b = malloc(sizeof *b + bs);
-      if (!b) out_of_memory(bs);
-      if (bs >= MEM_HUGE_MIN) mem_advise_huge(b, sizeof *b + bs);
+      b = block_new(bs);
     }
     b->prev = a->head;
-    b->size = bs;
     b->used = 0;
     a->head = b;
   }
@@ -139,10 +182,11 @@ void arena_release(arena *a, arena_mark m) {
   while (a->head && a->head != m.block) {
     arena_block *prev = a->head->prev;
     a->total -= a->head->used;
-    if (!a->spare && a->head->size == ARENA_BLOCK_BYTES)
-      a->spare = a->head;
-    else
-      free(a->head);
+    /* the last block given back is kept for the next one needed, so that
+       a mark released and filled again over a block's end (a statement,
+       a mesh's triangle) does not ask the system each time */
+    block_free(a->spare);
+    a->spare = a->head;
     a->head = prev;
   }
   if (a->head) {
@@ -154,7 +198,7 @@ void arena_release(arena *a, arena_mark m) {
 void arena_free(arena *a) {
   arena_mark none = {NULL, 0, NULL};
   arena_release(a, none);
-  free(a->spare);
+  block_free(a->spare);
   a->spare = NULL;
   a->total = 0;
 }

@@ -15,9 +15,10 @@ typedef struct arena {
   arena_block *head;
   size_t total;       /* bytes handed out, for statistics */
   arena_owned *owned; /* malloc'd blocks freed with the arena */
-  /* a block given back by arena_release, kept for the next one needed:
-     a statement arena released after every statement would otherwise
-     ask the system for a block and give it back each time */
+  /* the last block given back by arena_release, kept for the next one
+     needed if it is big enough: a statement arena released after every
+     statement would otherwise ask the system for a block and give it
+     back each time */
   arena_block *spare;
 } arena;
 
