@@ -36,6 +36,7 @@
 }
 
 %code requires {
+#include "util/arena.h"
 #include "lang/ast.h"
 #include "lang/diag.h"
 #include "lang/fn.h"
@@ -129,6 +130,7 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
   uint32_t sym;
   int tok;
   fn_node *fnode;
+  arena_mark mark;
 }
 
 %token END 0 "end of file"
@@ -892,9 +894,20 @@ csg_kw:
 | K_INTERSECTION { $$ = K_INTERSECTION; } | K_DIFFERENCE { $$ = K_DIFFERENCE; }
 ;
 
+/* Each child is evaluated as soon as it is read and its AST given back
+ * (eval_kid), so a CSG of many children, or a tree of them built by a
+ * recursive macro, holds one child's AST at a time, not the whole tree's.
+ * The mark is taken before the child's first token is shifted; the child
+ * ends on its own `}` (or is one identifier), so it is reduced before any
+ * token after it is read. */
 csg_kids:
   %empty                      { $$ = ast_list_empty(); }
-| csg_kids object             { $$ = ast_list_add($1, $2); }
+| csg_kids kid_mark object    { $$ = ast_list_add($1, eval_kid(L, $2, $3)); }
+;
+
+%type <mark> kid_mark;
+kid_mark:
+  %empty                      { $$ = arena_save(&L->ast_mem); }
 ;
 
 object_ref:

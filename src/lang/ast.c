@@ -65,6 +65,7 @@ static const char *node_name(int kind) {
   case AST_COLOUR: return "color";
   case AST_VALUE: return "value";
   case AST_LIST: return "list";
+  case AST_EVALUATED: return "evaluated object";
   }
   return lex_keyword_name(kind);
 }

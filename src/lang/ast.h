@@ -34,6 +34,9 @@ enum {
   AST_COLOUR = 2, /* a colour given as a block's first item (v[0]) */
   AST_VALUE = 3,  /* a bare value item (v[0]) */
   AST_LIST = 4,   /* a { } list of items (array initializers) */
+  /* an object already evaluated (v[0], VAL_OBJECT): a CSG child, see
+     eval_kid */
+  AST_EVALUATED = 5,
 };
 
 typedef struct ast_list {

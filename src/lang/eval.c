@@ -410,6 +410,7 @@ value eval_interior_value(lang *L, ast *node) {
 
 static bool is_object_node(const ast *n) {
   switch (n->kind) {
+  case AST_EVALUATED:
   case K_SPHERE:
   case K_PLANE:
   case K_BOX:
@@ -559,7 +560,7 @@ static bool light_needs(const light *l, ast *it, bool parallel_ok) {
 }
 
 static void eval_light_item(lang *L, object *o, ast *it) {
-  light *l = o->light;
+  light *l = object_light(o);
   switch (it->kind) {
   case K_SHADOWLESS: l->shadowless = true; return;
   case K_FADE_DISTANCE: l->fade_distance = item_float(L, it); return;
@@ -663,7 +664,7 @@ static void eval_looks_like(lang *L, object *o, ast *it) {
   if (!shape) return;
   xform t;
   xform_identity(&t);
-  xform_translate(&t, o->light->pos);
+  xform_translate(&t, object_light(o)->pos);
   object_transform(L->mem, shape, &t);
   for (ast *m = it->kids->next; m; m = m->next) eval_object_mod(L, shape, m);
   shape->flags |= OBJ_NO_SHADOW;
@@ -678,7 +679,7 @@ static void eval_looks_like(lang *L, object *o, ast *it) {
  * the object modifiers after it. */
 static object *light_copy(lang *L, ast *node) {
   const object *src = node->v[0].u.obj;
-  if (!src->light) {
+  if (!object_light(src)) {
     diag_error(node->vloc[0],
                "light_source { } may start with a light identifier, not "
                "another object");
@@ -686,9 +687,9 @@ static object *light_copy(lang *L, ast *node) {
   }
   object *o = object_copy(L->mem, src);
   light *l = ARENA_NEW(L->mem, light);
-  *l = *src->light;
+  *l = *object_light(src);
   l->loc = node->loc;
-  o->light = l;
+  object_more_of(L->mem, o)->light = l;
   o->loc = node->loc;
   for (ast *it = node->kids; it; it = it->next) eval_object_mod(L, o, it);
   return o;
@@ -708,7 +709,7 @@ static object *eval_light(lang *L, ast *node) {
   l->adaptive = LIGHT_ADAPTIVE_DEFAULT;
   l->media_interaction = true;
   l->loc = node->loc;
-  o->light = l;
+  object_more_of(L->mem, o)->light = l;
   o->loc = node->loc;
   for (ast *it = node->kids; it; it = it->next) eval_light_item(L, o, it);
   if (l->circular && l->area && (l->size1 <= 1 || l->size2 <= 1))
@@ -1130,7 +1131,7 @@ static object *eval_shape(lang *L, ast *node) {
 /* Gives every object under o the lights of a light group: the group's
  * own (its direct children), plus those of groups it is inside. */
 static void give_group(lang *L, object *o, const light_group *g) {
-  if (o->light) return;
+  if (object_light(o)) return;
   const light_group *have = o->more ? o->more->group : NULL;
   const light_group *mine = g;
   if (have) {
@@ -1155,7 +1156,7 @@ static void promote_group_lights(lang *L, object *o, bool global_lights) {
   light_group *g = ARENA_NEW(L->mem, light_group);
   g->global_lights = global_lights;
   for (uint32_t i = 0; i < o->n_kids; i++)
-    if (o->kids[i]->light) g->n_lights++;
+    if (object_light(o->kids[i])) g->n_lights++;
   if (!g->n_lights) {
     diag_warning(o->loc, "this light_group has no light_source");
     return;
@@ -1163,7 +1164,7 @@ static void promote_group_lights(lang *L, object *o, bool global_lights) {
   g->lights = ARENA_ARRAY(L->mem, light *, g->n_lights);
   g->n_lights = 0;
   for (uint32_t i = 0; i < o->n_kids; i++) {
-    light *l = o->kids[i]->light;
+    light *l = object_light(o->kids[i]);
     if (!l) continue;
     l->group = g;
     g->lights[g->n_lights++] = l;
@@ -1236,6 +1237,7 @@ static object *eval_object(lang *L, ast *node) {
   object *o = NULL;
   ast *mods = node->kids;
   switch (node->kind) {
+  case AST_EVALUATED: return node->v[0].u.obj; /* evaluated once, by eval_kid */
   case K_LIGHT_SOURCE: return eval_light(L, node);
   case K_UNION:
   case K_MERGE:
@@ -1262,7 +1264,7 @@ static object *eval_object(lang *L, ast *node) {
   for (ast *it = mods; it; it = it->next) {
     if (it->kind == K_GLOBAL_LIGHTS && node->kind == K_LIGHT_GROUP)
       global_lights = expr_truth(item_float(L, it));
-    else if (o->light)
+    else if (object_light(o))
       eval_light_item(L, o, it);
     else
       eval_object_mod(L, o, it);
@@ -1272,6 +1274,19 @@ static object *eval_object(lang *L, ast *node) {
   if (o->interior)
     o->interior = (interior *)intern(L, o->interior, sizeof *o->interior);
   return o;
+}
+
+ast *eval_kid(lang *L, arena_mark mark, ast *node) {
+  if (!node || L->opt->dump_ast) return node;
+  srcloc at = node->loc;
+  object *o = eval_object(L, node);
+  /* the object holds nothing of the AST arena (eval_statement releases
+     it the same way after a whole statement) */
+  arena_release(&L->ast_mem, mark);
+  if (!o) return NULL;
+  value v = {.kind = VAL_OBJECT};
+  v.u.obj = o;
+  return ast_new(L, AST_EVALUATED, at, 1, &v, &at);
 }
 
 value eval_object_value(lang *L, ast *node) {
@@ -1754,11 +1769,10 @@ void eval_default(lang *L, ast *node) {
 
 /* Objects that reach the scene with no texture get the default texture in
  * effect at that moment (not when they were declared). */
-static void give_default_texture(lang *L, object *o) {
-  for (uint32_t i = 0; i < o->n_kids; i++) give_default_texture(L, o->kids[i]);
-  if (o->tex || !o->ops || o->n_kids) return;
+/* The texture of shapes that have none, from #default. */
+static texture *leaf_default_texture(lang *L) {
   if (!L->default_texture) L->default_texture = keep_texture(L, texture_new(L));
-  o->tex = L->default_texture;
+  return L->default_texture;
 }
 
 /* ---- Statements ------------------------------------------------------ */
@@ -1925,10 +1939,7 @@ void eval_statement(lang *L, ast *node) {
   case K_SKY_SPHERE: eval_sky_sphere(L, node); break;
   default: {
     object *o = eval_object(L, node);
-    if (o) {
-      scene_add_object(L->scene, o);
-      give_default_texture(L, o);
-    }
+    if (o) scene_add_object(L->scene, o, leaf_default_texture(L));
     break;
   }
   }

@@ -15,6 +15,12 @@ struct lang;
 void eval_statement(struct lang *L, ast *node);
 
 value eval_object_value(struct lang *L, ast *node);
+
+/* A CSG child, just read: evaluated now and its AST (everything in the
+ * AST arena after `mark`) given back; returns the AST_EVALUATED node that
+ * stands for it, or NULL when it evaluated to nothing.  With --dump-ast
+ * the child stays as it is, to be printed with its statement. */
+ast *eval_kid(struct lang *L, arena_mark mark, ast *node);
 value eval_texture_value(struct lang *L, ast *node);
 value eval_pigment_value(struct lang *L, ast *node);
 value eval_finish_value(struct lang *L, ast *node);

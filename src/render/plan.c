@@ -53,7 +53,7 @@ static void count_surface(census *c, const object *o) {
 }
 
 static void walk(census *c, const object *o) {
-  if (o->light) count_light(c, o->light);
+  if (object_light(o)) count_light(c, object_light(o));
   for (uint32_t i = 0; i < o->n_kids; i++) walk(c, o->kids[i]);
   if (o->ops && !o->n_kids) count_surface(c, o);
 }

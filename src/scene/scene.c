@@ -87,11 +87,13 @@ static void light_finish(light *l) {
   l->dir = len > 1e-10 ? v3_scale(d, 1 / len) : d;
 }
 
-static void push_down(scene *s, object *o) {
-  if (o->light) {
-    light_finish(o->light);
+static void push_down(scene *s, object *o, texture *leaf_default) {
+  if (!o->tex && o->ops && !o->n_kids) o->tex = leaf_default;
+  light *l = object_light(o);
+  if (l) {
+    light_finish(l);
     /* a light_group's lights light only that group */
-    if (!o->light->group) add_light(s, o->light);
+    if (!l->group) add_light(s, l);
   }
   /* the cutaway_textures CSG the children's bare surfaces belong to */
   const object *cut = (o->flags & OBJ_CUTAWAY) ? o
@@ -107,12 +109,12 @@ static void push_down(scene *s, object *o) {
       object_more_of(&s->mem, k)->interior_tex = o->more->interior_tex;
     k->flags |= o->flags & (OBJ_NO_SHADOW | OBJ_NO_IMAGE | OBJ_NO_REFLECTION |
                             OBJ_DOUBLE_ILLUMINATE | OBJ_UV_MAPPING);
-    push_down(s, k);
+    push_down(s, k, leaf_default);
   }
 }
 
-void scene_add_object(scene *s, object *o) {
-  push_down(s, o);
+void scene_add_object(scene *s, object *o, texture *leaf_default) {
+  push_down(s, o, leaf_default);
   if (s->n_objects == s->cap_objects) {
     s->cap_objects = s->cap_objects ? s->cap_objects * 2 : 64;
     s->objects = xrealloc(s->objects, s->cap_objects * sizeof *s->objects);

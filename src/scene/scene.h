@@ -182,6 +182,8 @@ typedef struct object_more {
    * that CSG (object_textures looks for the textured children around the
    * hit there) */
   const object *cutaway;
+  /* a light source is an object (it can be in a union); object_light */
+  light *light;
 } object_more;
 
 struct object {
@@ -190,7 +192,6 @@ struct object {
   xform *trans; /* object space to world; NULL for identity */
   texture *tex; /* NULL: the default texture */
   interior *interior;
-  light *light;  /* a light source is an object (it can be in a union) */
   object **kids; /* CSG children */
   uint32_t n_kids;
   uint32_t flags;
@@ -205,6 +206,11 @@ struct object {
 static inline object_more *object_more_of(arena *a, object *o) {
   if (!o->more) o->more = ARENA_NEW(a, object_more);
   return o->more;
+}
+
+/* The light the object is, or NULL (most objects). */
+static inline light *object_light(const object *o) {
+  return o->more ? o->more->light : NULL;
 }
 
 static inline uint32_t object_n_clip(const object *o) {
@@ -303,9 +309,10 @@ typedef struct scene {
 
 void scene_init(scene *s);
 void scene_free(scene *s);
-/* Adds a finished top-level object: pushes textures down CSG trees and
- * collects the light sources in it. */
-void scene_add_object(scene *s, object *o);
+/* Adds a finished top-level object: pushes textures down CSG trees,
+ * gives `leaf_default` to the shapes left without one (NULL: leaves
+ * them), and collects the light sources in it, in one walk. */
+void scene_add_object(scene *s, object *o, texture *leaf_default);
 void camera_default(camera *c);
 
 extern const finish finish_default;

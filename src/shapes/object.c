@@ -52,15 +52,16 @@ object *object_copy(arena *a, const object *src) {
   object *o = arena_dup(a, src, sizeof *o);
   if (src->ops && src->ops->copy) o->shape = src->ops->copy(a, src->shape);
   if (src->trans) o->trans = arena_dup(a, src->trans, sizeof *src->trans);
-  if (src->light) {
-    o->light = arena_dup(a, src->light, sizeof *src->light);
-    if (src->light->projected_through)
-      o->light->projected_through =
-          object_copy(a, src->light->projected_through);
-  }
   o->kids = copy_list(a, src->kids, src->n_kids);
   if (src->more) {
     o->more = arena_dup(a, src->more, sizeof *src->more);
+    const light *l = src->more->light;
+    if (l) {
+      o->more->light = arena_dup(a, l, sizeof *l);
+      if (l->projected_through)
+        o->more->light->projected_through =
+            object_copy(a, l->projected_through);
+    }
     o->more->kid_box = NULL; /* made again by prepare */
     o->more->kid_unbounded = NULL;
     o->more->clip = copy_list(a, src->more->clip, src->more->n_clip);
@@ -120,7 +121,7 @@ void object_transform(arena *a, object *o, const xform *t) {
     o->tex = texture_transformed(a, o->tex, t);
   if (!uv && o->more && o->more->interior_tex)
     o->more->interior_tex = object_texture_moved(a, o->more->interior_tex, t);
-  if (o->light) light_transform(a, o->light, t);
+  if (object_light(o)) light_transform(a, object_light(o), t);
   for (uint32_t i = 0; i < object_n_clip(o); i++)
     object_transform(a, o->more->clip[i], t);
   /* bounded_by { clipped_by } shares the clipping objects: moved once */
