@@ -13,15 +13,23 @@ ast *ast_new(lang *L, int kind, srcloc loc, int n, const value *v,
 
 ast *ast_block(lang *L, int kind, srcloc loc, int n, const value *v,
                const srcloc *vloc, ast_list kids) {
-  ast *a = ARENA_NEW(&L->ast_mem, ast);
+  /* the node, its values and their places in one allocation (values
+     keep their 16-byte alignment: the node is 48 bytes, a value 48) */
+  _Static_assert(sizeof(ast) % 16 == 0 && sizeof(value) % 16 == 0,
+                 "values after the node stay aligned");
+  size_t nv = sizeof *v * (size_t)n, nl = sizeof *vloc * (size_t)n;
+  ast *a = arena_alloc(&L->ast_mem, sizeof *a + nv + nl);
   a->kind = (uint16_t)kind;
-  a->loc = loc;
   a->n = (uint16_t)n;
+  a->loc = loc;
+  a->v = NULL;
+  a->vloc = NULL;
   if (n) {
-    a->v = arena_dup(&L->ast_mem, v, sizeof *v * (size_t)n);
-    a->vloc = arena_dup(&L->ast_mem, vloc, sizeof *vloc * (size_t)n);
+    a->v = memcpy(a + 1, v, nv);
+    a->vloc = memcpy((char *)(a + 1) + nv, vloc, nl);
   }
   a->kids = kids.head;
+  a->next = NULL;
   return a;
 }
 

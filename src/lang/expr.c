@@ -127,7 +127,36 @@ static const char *op_name(int op) {
 
 /* ---- Operators ------------------------------------------------------- */
 
+/* One component of a binary operation. */
+static double apply(int op, double x, double y, srcloc at) {
+  switch (op) {
+  case '+': return x + y;
+  case '-': return x - y;
+  case '*': return x * y;
+  case '/':
+    if (y == 0) {
+      /* POV-Ray warns and goes on with a huge value */
+      diag_warning(at, "division by zero");
+      return INFINITY;
+    }
+    return x / y;
+  case '&': return expr_truth(x) && expr_truth(y);
+  case '|': return expr_truth(x) || expr_truth(y);
+  }
+  return compare(op, x, y);
+}
+
 value expr_binary(lang *L, int op, value a, value b, srcloc at) {
+  /* the common cases, two floats or two vectors of one size, without
+     the promotion below (which gives the same components for them) */
+  if (a.kind == VAL_FLOAT && b.kind == VAL_FLOAT)
+    return value_float(apply(op, a.u.v[0], b.u.v[0], at));
+  if (a.kind == VAL_VECTOR && b.kind == VAL_VECTOR && a.dim == b.dim) {
+    value r = {.kind = VAL_VECTOR, .dim = a.dim};
+    for (int i = 0; i < a.dim; i++)
+      r.u.v[i] = apply(op, a.u.v[i], b.u.v[i], at);
+    return r;
+  }
   if (a.kind == VAL_STRING || b.kind == VAL_STRING) {
     if (is_compare(op) && a.kind == b.kind)
       return compare_strings(L, op, a, b, at);
@@ -142,27 +171,7 @@ value expr_binary(lang *L, int op, value a, value b, srcloc at) {
   }
   double x[5], y[5];
   value r = promote_pair(&a, &b, x, y);
-  for (int i = 0; i < r.dim; i++) {
-    double v;
-    switch (op) {
-    case '+': v = x[i] + y[i]; break;
-    case '-': v = x[i] - y[i]; break;
-    case '*': v = x[i] * y[i]; break;
-    case '/':
-      if (y[i] == 0) {
-        /* POV-Ray warns and goes on with a huge value */
-        diag_warning(at, "division by zero");
-        v = INFINITY;
-      } else {
-        v = x[i] / y[i];
-      }
-      break;
-    case '&': v = expr_truth(x[i]) && expr_truth(y[i]); break;
-    case '|': v = expr_truth(x[i]) || expr_truth(y[i]); break;
-    default: v = compare(op, x[i], y[i]); break;
-    }
-    r.u.v[i] = v;
-  }
+  for (int i = 0; i < r.dim; i++) r.u.v[i] = apply(op, x[i], y[i], at);
   return r;
 }
 
