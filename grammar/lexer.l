@@ -12,6 +12,7 @@
 }
 
 %{
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -41,7 +42,27 @@ struct lex_state {
   uint32_t error_off[LEX_MAX_ERRORS];
   char error_msg[LEX_MAX_ERRORS][96];
   bool error_is_warning[LEX_MAX_ERRORS];
+  /* The second half of a split file (lex_file) is lexed on its own
+     thread, which must not touch the symbol table: its identifiers are
+     interned when its tokens are taken. */
+  bool no_symbols;
+  /* The part lexed after the split point by the main thread: from the
+     first token the second half also has, at the same place and of the
+     same kind, the rest is the second half's (other_at: its index). */
+  const srcfile *other;
+  uint32_t other_from, other_at;
+  int tries;
+  bool synced;
 };
+
+/* After the token where the two halves meet the scan stops, putting back
+ * the byte flex keeps a NUL over after the current token. */
+#define YY_BREAK                                                               \
+  if (yyextra->synced) {                                                       \
+    *yy_cp = yyg->yy_hold_char;                                                \
+    return 0;                                                                  \
+  }                                                                            \
+  break;
 
 #define OFF() ((uint32_t)(yytext - yyextra->base))
 
@@ -112,7 +133,33 @@ VECLIT  "<"{SP}{SNUM}{SP}(","{SP}{SNUM}{SP}){1,4}">"
 
 %%
 
-static void emit_packed(struct lex_state *s, int kind, uint32_t aux, uint32_t off) {
+/* Tokens of the part after the split point that are tried against the
+ * second half's before giving up on it (they meet at the first token of
+ * the second half's as a rule). */
+#define LEX_SYNC_TRIES 64
+
+/* Is a token of `kind` at `off` where the second half has one of the same
+ * kind?  Then everything the second half found from there on is what this
+ * scan would find: the same rules from the same place and start state, and
+ * the same token before it (the one choice that looks back, a vector
+ * literal's, sees the kind of the token before). */
+static bool meets_other(struct lex_state *s, int kind, uint32_t off) {
+  const srcfile *o = s->other;
+  while (s->other_at < o->n_tok && o->pos[s->other_at] < off) s->other_at++;
+  if (s->other_at < o->n_tok && o->pos[s->other_at] == off &&
+      tok_kind(o->kind[s->other_at]) == kind)
+    return s->synced = true;
+  if (++s->tries > LEX_SYNC_TRIES) s->other = NULL;
+  return false;
+}
+
+/* Has the scan reached the second half's tokens (and so stopped)? */
+static bool at_other(struct lex_state *s, int kind, uint32_t off) {
+  return s->other && off >= s->other_from && meets_other(s, kind, off);
+}
+
+static void emit_raw(struct lex_state *s, int kind, uint32_t aux,
+                     uint32_t off) {
   srcfile *f = s->file;
   if (f->n_tok == s->cap) {
     s->cap = s->cap ? s->cap * 2 : 1024;
@@ -124,6 +171,11 @@ static void emit_packed(struct lex_state *s, int kind, uint32_t aux, uint32_t of
   f->n_tok++;
 }
 
+static void emit_packed(struct lex_state *s, int kind, uint32_t aux,
+                        uint32_t off) {
+  if (!at_other(s, kind, off)) emit_raw(s, kind, aux, off);
+}
+
 static void emit(struct lex_state *s, int kind, uint32_t off) {
   emit_packed(s, kind, 0, off);
 }
@@ -131,6 +183,8 @@ static void emit(struct lex_state *s, int kind, uint32_t off) {
 /* Numbers are decoded once, here, so that loops and macros replaying the
  * token do not parse its text again. */
 static void number(struct lex_state *s, const char *text, uint32_t off) {
+  /* before its value is stored: a number the second half has is its */
+  if (at_other(s, NUMBER, off)) return;
   double v = lex_number(text, NULL);
   srcfile *f = s->file;
   uint32_t aux = 0;
@@ -143,7 +197,7 @@ static void number(struct lex_state *s, const char *text, uint32_t off) {
     f->nums[f->n_nums++] = v;
     aux = f->n_nums;
   }
-  emit_packed(s, NUMBER, aux, off);
+  emit_raw(s, NUMBER, aux, off);
 }
 
 /* A vector of literal numbers, <1, -2.5, 3>, is one token (VECTOR_LIT),
@@ -187,6 +241,10 @@ static void word(struct lex_state *s, const char *text, size_t len,
     emit(s, kw, off);
     return;
   }
+  if (s->no_symbols) {
+    emit_packed(s, IDENT, 0, off);
+    return;
+  }
   sym_id sym = sym_intern(text, len);
   emit_packed(s, IDENT, sym + 1 < TOK_INT ? sym + 1 : 0, off);
 }
@@ -218,6 +276,182 @@ static bool is_binary(const srcfile *f, uint32_t *at) {
   return true;
 }
 
+/* Scans [base, base + size), whose last two bytes are NUL (flex's rule),
+ * into s. */
+static void scan(struct lex_state *s, char *base, size_t size) {
+  yyscan_t scanner;
+  if (lexer_lex_init_extra(s, &scanner)) abort();
+  YY_BUFFER_STATE buf = lexer__scan_buffer(base, size, scanner);
+  if (!buf) abort();
+  lexer_lex(scanner);
+  lexer__delete_buffer(buf, scanner);
+  lexer_lex_destroy(scanner);
+}
+
+static void lex_state_init(struct lex_state *s, srcfile *f, uint32_t len) {
+  memset(s, 0, sizeof *s);
+  s->file = f;
+  s->ok = true;
+  /* room for a token per four bytes of text (a mesh2's lists make one
+     per five or so) at once: growing by copies would touch every page
+     of the arrays again */
+  s->cap = len / 4 + 1024;
+  f->kind = xmalloc(s->cap * sizeof *f->kind);
+  f->pos = xmalloc(s->cap * sizeof *f->pos);
+}
+
+/* ---- Big files on two threads ----------------------------------------
+
+   A file of lex_split_min bytes or more is lexed in two halves at once.
+   The split point p is a newline near the middle.  The main thread lexes
+   [0, p) with the buffer ending there (NULs over the newline and the byte
+   after it, so that neither scanner reads the other's bytes); the second
+   thread lexes [p + 2, end) into arrays of its own.  Then the main thread
+   goes back to the start of its last token (or of a vector literal the
+   end may have cut: a '<' followed only by numbers, commas and signs),
+   lexes on over the real text, and stops at the first token the second
+   half also has at the same place with the same kind; the second half's
+   tokens from there on are taken, with its numbers renumbered and its
+   identifiers interned in file order, so that the tokens, the numbers
+   and the symbol numbers are exactly those of one scan.  A newline at p
+   ends a line comment there as the buffer's end does; a block comment,
+   a string or a '#' open across p leaves an error in the first half, and
+   any error in either half makes the file lexed again in one scan, which
+   then reports it. */
+uint32_t lex_split_min = 4u << 20;
+unsigned lex_splits_joined;
+
+typedef struct lex_half {
+  srcfile part; /* its tokens and numbers */
+  struct lex_state st;
+  char *base;
+  size_t size;
+} lex_half;
+
+static void *lex_half_run(void *arg) {
+  lex_half *h = arg;
+  scan(&h->st, h->base, h->size);
+  return NULL;
+}
+
+/* Drops the first half's tokens from its last one (or the '<' of a vector
+ * literal the split may have cut) on, with their numbers; returns where
+ * the rescan starts. */
+static uint32_t back_to_safe(srcfile *f) {
+  if (f->n_tok == 0) return 0;
+  uint32_t k = f->n_tok - 1, j = k;
+  for (;;) {
+    int kind = tok_kind(f->kind[j]);
+    if (kind == '<') {
+      k = j;
+      break;
+    }
+    if (j == 0 || !(kind == NUMBER || kind == ',' || kind == '+' || kind == '-'))
+      break;
+    j--;
+  }
+  for (uint32_t i = k; i < f->n_tok; i++) {
+    uint32_t aux = tok_aux(f->kind[i]);
+    if (tok_kind(f->kind[i]) == NUMBER && aux && !(aux & TOK_INT) &&
+        aux - 1 < f->n_nums)
+      f->n_nums = aux - 1;
+  }
+  f->n_tok = k;
+  return f->pos[k];
+}
+
+/* Appends the second half's tokens from index `from` to f's. */
+static void take_other(struct lex_state *s, const srcfile *o, uint32_t from) {
+  srcfile *f = s->file;
+  uint32_t m = o->n_tok - from;
+  if (f->n_tok + m + 1 > s->cap) {
+    s->cap = f->n_tok + m + 1;
+    f->kind = xrealloc(f->kind, s->cap * sizeof *f->kind);
+    f->pos = xrealloc(f->pos, s->cap * sizeof *f->pos);
+  }
+  /* its numbers from the first taken token's on follow f's */
+  uint32_t first = o->n_nums;
+  for (uint32_t i = from; i < o->n_tok; i++) {
+    uint32_t aux = tok_aux(o->kind[i]);
+    if (tok_kind(o->kind[i]) == NUMBER && aux && !(aux & TOK_INT)) {
+      first = aux - 1;
+      break;
+    }
+  }
+  uint32_t base = f->n_nums, count = o->n_nums - first;
+  if (count) {
+    f->nums = xrealloc(f->nums, (size_t)(base + count) * sizeof *f->nums);
+    memcpy(f->nums + base, o->nums + first, count * sizeof *f->nums);
+    f->n_nums = base + count;
+  }
+  for (uint32_t i = from; i < o->n_tok; i++) {
+    int kind = tok_kind(o->kind[i]);
+    uint32_t aux = tok_aux(o->kind[i]), off = o->pos[i];
+    if (kind == NUMBER && aux && !(aux & TOK_INT)) {
+      uint32_t n = base + (aux - 1 - first);
+      aux = n + 1 < TOK_INT ? n + 1 : 0;
+    } else if (kind == IDENT) {
+      sym_id sym = sym_intern(f->text + off, lex_ident_len(f->text + off));
+      aux = sym + 1 < TOK_INT ? sym + 1 : 0;
+    }
+    f->kind[f->n_tok] = (uint32_t)kind | aux << TOK_KIND_BITS;
+    f->pos[f->n_tok] = off;
+    f->n_tok++;
+  }
+}
+
+/* Lexes f on two threads into s (see above); false when it did not (no
+ * split point, no thread, or an error in a half), with s and f as they
+ * were. */
+static bool lex_split(srcfile *f, struct lex_state *s) {
+  char *text = f->text;
+  uint32_t p = f->len / 2;
+  while (p + 2 < f->len && text[p] != '\n') p++;
+  if (p + 2 >= f->len) return false;
+  lex_half h;
+  memset(&h, 0, sizeof h);
+  lex_state_init(&h.st, &h.part, f->len - p);
+  h.part.text = text;
+  h.st.base = text;
+  h.st.no_symbols = true;
+  h.base = text + p + 2;
+  h.size = f->len - p; /* through the text's own two NULs */
+  /* the keyword table is built on first use: not by two threads */
+  parser_init();
+  char keep[2] = {text[p], text[p + 1]};
+  text[p] = text[p + 1] = '\0';
+  pthread_t th;
+  bool ok = pthread_create(&th, NULL, lex_half_run, &h) == 0;
+  if (ok) {
+    scan(s, text, p + 2);
+    pthread_join(th, NULL);
+  }
+  text[p] = keep[0], text[p + 1] = keep[1];
+  ok = ok && s->n_errors == 0 && h.st.n_errors == 0 && s->ok && h.st.ok;
+  if (ok) {
+    uint32_t r = back_to_safe(f);
+    s->other = &h.part;
+    s->other_from = p + 2;
+    scan(s, text + r, f->len - r + 2);
+    if (s->synced) {
+      take_other(s, &h.part, s->other_at);
+      lex_splits_joined++;
+    }
+    s->other = NULL;
+  } else {
+    /* one scan again, from a clean start */
+    f->n_tok = 0;
+    f->n_nums = 0;
+    s->n_errors = 0;
+    s->ok = true;
+    s->comment_depth = 0;
+  }
+  free(h.part.kind);
+  free(h.part.pos);
+  free(h.part.nums);
+  return ok;
+}
+
 bool lex_file(srcfile *f) {
   uint32_t nul;
   if (is_binary(f, &nul)) {
@@ -231,25 +465,12 @@ bool lex_file(srcfile *f) {
     f->n_tok = 1;
     return false;
   }
-  yyscan_t scanner;
   struct lex_state st;
-  memset(&st, 0, sizeof st);
-  st.file = f;
+  lex_state_init(&st, f, f->len);
   st.base = f->text;
-  st.ok = true;
-  /* room for a token per four bytes of text (a mesh2's lists make one
-     per five or so) at once: growing by copies would touch every page
-     of the arrays again */
-  st.cap = f->len / 4 + 1024;
-  f->kind = xmalloc(st.cap * sizeof *f->kind);
-  f->pos = xmalloc(st.cap * sizeof *f->pos);
-  if (lexer_lex_init_extra(&st, &scanner)) abort();
   /* The text was allocated with two trailing NULs, as flex requires. */
-  YY_BUFFER_STATE buf = lexer__scan_buffer(f->text, f->len + 2, scanner);
-  if (!buf) abort();
-  lexer_lex(scanner);
-  lexer__delete_buffer(buf, scanner);
-  lexer_lex_destroy(scanner);
+  if (f->len < lex_split_min || !lex_split(f, &st))
+    scan(&st, f->text, f->len + 2);
   emit(&st, 0, f->len);
   for (int i = 0; i < st.n_errors; i++) {
     srcloc at = {f->id, st.error_off[i]};

@@ -12,6 +12,11 @@ struct srcfile;
 
 /* Fills f->kind and f->pos; false after a lexical error (reported). */
 bool lex_file(struct srcfile *f);
+/* Files of at least this many bytes (4 MiB) are lexed on two threads,
+ * with the same tokens as one scan; tests lower it. */
+extern uint32_t lex_split_min;
+/* How many files took the second half's tokens (for tests). */
+extern unsigned lex_splits_joined;
 
 /* Token kind of a keyword or directive name, 0 if it is none.  "colour"
  * spellings are accepted wherever "color" is. */

@@ -193,6 +193,67 @@ static void stray_characters(void **state) {
                       "             ^\n");
 }
 
+/* A file lexed in two halves on two threads has exactly the tokens,
+ * numbers and messages of one scan, wherever the split point falls: in
+ * plain lines, in a vector literal over several lines, a block comment, a
+ * string, a line comment, a directive with space after its '#', a number
+ * cut before its exponent.  The split is at the first newline after the
+ * middle, so padding the front moves it through every place of the
+ * repeated text. */
+static void two_halves_as_one(void **state) {
+  (void)state;
+  static const char *const body[] = {
+      "#declare A = 1.5 + b * <1, 2, 3>;\nsphere { <0, 1.25, 2>, 0.5e-1 }\n",
+      "mesh2 { vertex_vectors { 2, <1,\n 2,\n -3.5>,\n <4, 5,\n 6> } }\n",
+      "x /* a comment\n over lines /* nested\n */ still */ y 7\n",
+      "s = \"a string\n over lines\"; t = 2\n",
+      "// a line comment 8 9\nz 10 // another\n",
+      "#\n  declare Q = 3;\n# \nwhile (Q < 5) #end\n",
+      "1e\n5 2.5e+\n7 <3\n> q<\n4, 5> rgb <1,\n 2\n",
+      "a\nb\nc\nd 1\n2\n3 <\n1\n,\n2\n>\n",
+  };
+  uint32_t keep = lex_split_min;
+  unsigned joined = lex_splits_joined, cases = 0;
+  for (size_t b = 0; b < sizeof body / sizeof *body; b++) {
+    size_t blen = strlen(body[b]);
+    for (size_t pad = 0; pad <= blen; pad++) {
+      size_t len = pad + 40 * blen;
+      char *text = malloc(len + 1);
+      memset(text, ' ', pad);
+      for (int r = 0; r < 40; r++) memcpy(text + pad + r * blen, body[b], blen);
+      text[len] = '\0';
+      lex_split_min = UINT32_MAX;
+      srcfile *one = srcfile_from_string("one.pov", text);
+      size_t n_msgs = strlen(messages());
+      lex_split_min = 1;
+      srcfile *two = srcfile_from_string("one.pov", text);
+      const char *all = messages();
+      lex_split_min = keep;
+      if (one->n_tok != two->n_tok)
+        fail_msg("body %zu pad %zu: %u tokens in one scan, %u in two", b, pad,
+                 one->n_tok, two->n_tok);
+      for (uint32_t i = 0; i < one->n_tok; i++)
+        if (one->kind[i] != two->kind[i] || one->pos[i] != two->pos[i])
+          fail_msg("body %zu pad %zu: token %u differs (kind %u at %u, %u at "
+                   "%u)",
+                   b, pad, i, one->kind[i], one->pos[i], two->kind[i],
+                   two->pos[i]);
+      assert_int_equal(one->n_nums, two->n_nums);
+      for (uint32_t i = 0; i < one->n_nums; i++)
+        assert_true(one->nums[i] == two->nums[i]);
+      assert_int_equal(one->lexed_ok, two->lexed_ok);
+      /* the same messages again, after the first scan's */
+      assert_int_equal(strlen(all), 2 * n_msgs);
+      assert_memory_equal(all, all + n_msgs, n_msgs);
+      free(text);
+      cases++;
+    }
+  }
+  /* most splits met the second half (the others fell back to one scan:
+     a string or comment open across the split) */
+  assert_true(lex_splits_joined - joined > cases / 2);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test_setup_teardown(keywords_and_punctuation, setup,
@@ -209,6 +270,7 @@ int main(void) {
                                       teardown),
       cmocka_unit_test_setup_teardown(lexical_errors, setup, teardown),
       cmocka_unit_test_setup_teardown(stray_characters, setup, teardown),
+      cmocka_unit_test_setup_teardown(two_halves_as_one, setup, teardown),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
