@@ -315,9 +315,11 @@ static void lex_state_init(struct lex_state *s, srcfile *f, uint32_t len) {
    identifiers interned in file order, so that the tokens, the numbers
    and the symbol numbers are exactly those of one scan.  A newline at p
    ends a line comment there as the buffer's end does; a block comment,
-   a string or a '#' open across p leaves an error in the first half, and
-   any error in either half makes the file lexed again in one scan, which
-   then reports it. */
+   a string or a '#' open across p is an error of the first half at its
+   start, after its last token, so the rescan reads it again; of the
+   second half's messages only those from the meeting point on are
+   kept.  A scan that fills its list of messages falls back to one scan
+   of the file, which reports them. */
 uint32_t lex_split_min = 4u << 20;
 unsigned lex_splits_joined;
 
@@ -358,6 +360,16 @@ static uint32_t back_to_safe(srcfile *f) {
   }
   f->n_tok = k;
   return f->pos[k];
+}
+
+/* Forgets the messages at offsets from r on, and whether they were
+ * errors. */
+static void drop_messages_from(struct lex_state *s, uint32_t r) {
+  int n = 0;
+  s->ok = true;
+  for (int i = 0; i < s->n_errors && s->error_off[i] < r; i++, n++)
+    if (!s->error_is_warning[i]) s->ok = false;
+  s->n_errors = n;
 }
 
 /* Appends the second half's tokens from index `from` to f's. */
@@ -427,17 +439,28 @@ static bool lex_split(srcfile *f, struct lex_state *s) {
     pthread_join(th, NULL);
   }
   text[p] = keep[0], text[p + 1] = keep[1];
-  ok = ok && s->n_errors == 0 && h.st.n_errors == 0 && s->ok && h.st.ok;
+  /* with as many messages as are kept, later ones would be unknown */
+  ok = ok && s->n_errors < LEX_MAX_ERRORS && h.st.n_errors < LEX_MAX_ERRORS;
   if (ok) {
     uint32_t r = back_to_safe(f);
+    /* what the first half found from r on (a string, a comment or a '#'
+       the split cut) is found again by the rescan */
+    drop_messages_from(s, r);
     s->other = &h.part;
     s->other_from = p + 2;
     scan(s, text + r, f->len - r + 2);
+    s->other = NULL;
     if (s->synced) {
+      /* the second half's messages before the meeting point were about
+         text it did not start reading at a token */
+      uint32_t q = h.part.pos[s->other_at];
+      for (int i = 0; i < h.st.n_errors; i++)
+        if (h.st.error_off[i] >= q)
+          lex_message(s, h.st.error_off[i], h.st.error_msg[i],
+                      h.st.error_is_warning[i]);
       take_other(s, &h.part, s->other_at);
       lex_splits_joined++;
     }
-    s->other = NULL;
   } else {
     /* one scan again, from a clean start */
     f->n_tok = 0;

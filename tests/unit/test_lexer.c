@@ -249,9 +249,60 @@ static void two_halves_as_one(void **state) {
       cases++;
     }
   }
-  /* most splits met the second half (the others fell back to one scan:
-     a string or comment open across the split) */
-  assert_true(lex_splits_joined - joined > cases / 2);
+  /* nearly all splits met the second half: one that falls inside a string
+     of a file of strings over lines starts the second half reading the
+     text between strings as strings, and the rescan goes to the end */
+  assert_true(lex_splits_joined - joined >= cases - 1);
+}
+
+/* The same for random texts (a fixed sequence of them) of fragments that
+ * make lexing depend on what comes before and after: vectors, numbers
+ * with exponents, comments, strings and directives over lines, and
+ * lexical errors in either half. */
+static void two_halves_as_one_random(void **state) {
+  (void)state;
+  static const char *const part[] = {
+      "<",        ">",          ",",  "1",  ".5",        "e",      "+",
+      "-",        " ",          "\n", "\n", "/* c\n */", "// c\n", "\"s\n t\"",
+      "#declare", "# \n while", "a",  "_b", "2.5e",      "(",      ")",
+      "{",        "}",          ";",  "  ", "\t",        "rgb",    "x"};
+  const int n_parts = sizeof part / sizeof *part;
+  uint32_t keep = lex_split_min, seed = 12345;
+  char text[512];
+  unsigned joined = lex_splits_joined;
+  for (int c = 0; c < 3000; c++) {
+    size_t len = 0;
+    while (len < 400) {
+      seed = seed * 1103515245u + 12345u;
+      const char *q = part[(seed >> 16) % (uint32_t)n_parts];
+      size_t n = strlen(q);
+      memcpy(text + len, q, n);
+      len += n;
+    }
+    text[len] = '\0';
+    size_t before = strlen(messages());
+    lex_split_min = UINT32_MAX;
+    srcfile *one = srcfile_from_string("r.pov", text);
+    size_t n_msgs = strlen(messages()) - before;
+    lex_split_min = 1;
+    srcfile *two = srcfile_from_string("r.pov", text);
+    lex_split_min = keep;
+    /* the same messages again, after the one scan's */
+    const char *all = messages() + before;
+    assert_int_equal(strlen(all), 2 * n_msgs);
+    assert_memory_equal(all, all + n_msgs, n_msgs);
+    if (one->n_tok != two->n_tok)
+      fail_msg("case %d: %u tokens in one scan, %u in two:\n%s", c, one->n_tok,
+               two->n_tok, text);
+    for (uint32_t i = 0; i < one->n_tok; i++)
+      if (one->kind[i] != two->kind[i] || one->pos[i] != two->pos[i])
+        fail_msg("case %d: token %u differs:\n%s", c, i, text);
+    assert_int_equal(one->n_nums, two->n_nums);
+    assert_int_equal(one->lexed_ok, two->lexed_ok);
+  }
+  /* most of them met the second half (a scan that fills its list of
+     messages falls back to one) */
+  assert_true(lex_splits_joined - joined > 2000);
 }
 
 int main(void) {
@@ -271,6 +322,8 @@ int main(void) {
       cmocka_unit_test_setup_teardown(lexical_errors, setup, teardown),
       cmocka_unit_test_setup_teardown(stray_characters, setup, teardown),
       cmocka_unit_test_setup_teardown(two_halves_as_one, setup, teardown),
+      cmocka_unit_test_setup_teardown(two_halves_as_one_random, setup,
+                                      teardown),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
