@@ -1,5 +1,6 @@
 #include "util/arena.h"
 
+#include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,6 +16,9 @@ struct arena_block {
   arena_block *prev;
   size_t size, used;
   size_t mapped; /* bytes mapped for it (block_new), 0 if from malloc */
+  /* bytes from the start that may not be zero: past them a mapped block
+     is still as the system gave it, all zeros */
+  size_t dirty;
   _Alignas(16) unsigned char data[];
 };
 
@@ -98,6 +102,7 @@ static arena_block *block_new(size_t bs) {
     b = (arena_block *)(void *)(p + lead);
     b->mapped = len;
     b->size = len - sizeof *b;
+    b->dirty = 0;
     return b;
   }
 #endif
@@ -105,6 +110,7 @@ static arena_block *block_new(size_t bs) {
   if (!b) out_of_memory(bs);
   b->mapped = 0;
   b->size = bs;
+  b->dirty = bs;
   return b;
 }
 
@@ -119,7 +125,9 @@ static void block_free(arena_block *b) {
   free(b);
 }
 
-void *arena_alloc(arena *a, size_t size) {
+/* size bytes; *fresh (if asked) tells whether they are still zero as the
+ * system gave them. */
+static void *alloc_in(arena *a, size_t size, bool *fresh) {
   size = (size + ARENA_ALIGN - 1) & ~(size_t)(ARENA_ALIGN - 1);
   arena_block *b = a->head;
   if (!b || b->size - b->used < size) {
@@ -135,13 +143,23 @@ void *arena_alloc(arena *a, size_t size) {
     a->head = b;
   }
   void *p = b->data + b->used;
+  if (fresh) *fresh = b->used >= b->dirty;
   b->used += size;
+  if (b->used > b->dirty) b->dirty = b->used;
   a->total += size;
   return p;
 }
 
+void *arena_alloc(arena *a, size_t size) {
+  return alloc_in(a, size, NULL);
+}
+
 void *arena_zalloc(arena *a, size_t size) {
-  return memset(arena_alloc(a, size), 0, size);
+  /* fresh memory of a mapped block is zero already: clearing it would
+     write every page of a big scene twice */
+  bool fresh;
+  void *p = alloc_in(a, size, &fresh);
+  return fresh ? p : memset(p, 0, size);
 }
 
 void *arena_dup(arena *a, const void *p, size_t size) {

@@ -1,10 +1,12 @@
-/* Unit tests: vectors, transforms, bounding boxes, the quadratic solver. */
+/* Unit tests: vectors, transforms, bounding boxes, the quadratic solver,
+ * and the arena's zeroed memory. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <cmocka.h>
 
@@ -12,6 +14,7 @@
 #include "math/roots.h"
 #include "math/vec.h"
 #include "math/xform.h"
+#include "util/arena.h"
 
 #define CLOSE 1e-12
 
@@ -148,6 +151,29 @@ static void quadratic_cases(void **state) {
   assert_int_equal(roots_quadratic(0, 0, 1, t), 0);
 }
 
+/* ARENA_NEW's memory is zero however it was used before: in fresh huge
+ * blocks (which the arena does not clear again), in a block given back by
+ * a release and filled again, and in the spare block. */
+static void arena_memory_is_zero(void **state) {
+  (void)state;
+  arena a = {0};
+  for (int round = 0; round < 3; round++) {
+    arena_mark m = arena_save(&a);
+    /* past the first megabyte: huge-page blocks */
+    for (int i = 0; i < 40000; i++) {
+      unsigned char *p = ARENA_ARRAY(&a, unsigned char, 96);
+      for (int k = 0; k < 96; k++)
+        if (p[k])
+          fail_msg("round %d, block %d: byte %d is %d", round, i, k, p[k]);
+      /* dirty it, and some memory after it through a plain allocation */
+      memset(p, 0xAB, 96);
+      memset(arena_alloc(&a, 40), 0xCD, 40);
+    }
+    arena_release(&a, m);
+  }
+  arena_free(&a);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(vectors),
@@ -158,6 +184,7 @@ int main(void) {
       cmocka_unit_test(bbox_of_rotated_box),
       cmocka_unit_test(quadratic_is_stable),
       cmocka_unit_test(quadratic_cases),
+      cmocka_unit_test(arena_memory_is_zero),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
