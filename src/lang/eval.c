@@ -133,6 +133,18 @@ static texture *keep_texture(lang *L, const texture *t) {
   return (texture *)intern(L, &copy, sizeof copy);
 }
 
+/* Moves what an object's modifiers made in the statement arena (its
+ * texture, its interior) to the scene's memory; done after the last
+ * modifier, also those a light applies after its looks_like or
+ * projected_through object, since that arena is given back after each
+ * CSG child and each statement.  Returns o. */
+static object *keep_object(lang *L, object *o) {
+  o->tex = keep_texture(L, o->tex);
+  if (o->interior)
+    o->interior = (interior *)intern(L, o->interior, sizeof *o->interior);
+  return o;
+}
+
 /* ---- Transformations ------------------------------------------------- */
 
 /* scale with a zero component would make the transform singular; POV-Ray
@@ -646,7 +658,7 @@ static void eval_light_item(lang *L, object *o, ast *it) {
     object *p = eval_object(L, it->kids);
     if (!p) return;
     for (ast *m = it->kids->next; m; m = m->next) eval_object_mod(L, p, m);
-    l->projected_through = p;
+    l->projected_through = keep_object(L, p);
     return;
   }
   }
@@ -667,6 +679,7 @@ static void eval_looks_like(lang *L, object *o, ast *it) {
   xform_translate(&t, object_light(o)->pos);
   object_transform(L->mem, shape, &t);
   for (ast *m = it->kids->next; m; m = m->next) eval_object_mod(L, shape, m);
+  keep_object(L, shape);
   shape->flags |= OBJ_NO_SHADOW;
   o->kids = ARENA_ARRAY(L->mem, object *, 1);
   o->kids[0] = shape;
@@ -1238,7 +1251,9 @@ static object *eval_object(lang *L, ast *node) {
   ast *mods = node->kids;
   switch (node->kind) {
   case AST_EVALUATED: return node->v[0].u.obj; /* evaluated once, by eval_kid */
-  case K_LIGHT_SOURCE: return eval_light(L, node);
+  case K_LIGHT_SOURCE:
+    o = eval_light(L, node);
+    return o ? keep_object(L, o) : NULL;
   case K_UNION:
   case K_MERGE:
   case K_INTERSECTION:
@@ -1270,10 +1285,7 @@ static object *eval_object(lang *L, ast *node) {
       eval_object_mod(L, o, it);
   }
   if (node->kind == K_LIGHT_GROUP) promote_group_lights(L, o, global_lights);
-  o->tex = keep_texture(L, o->tex);
-  if (o->interior)
-    o->interior = (interior *)intern(L, o->interior, sizeof *o->interior);
-  return o;
+  return keep_object(L, o);
 }
 
 ast *eval_kid(lang *L, arena_mark mark, ast *node) {
