@@ -87,7 +87,7 @@ static uint32_t mix32(uint32_t h) {
   return h;
 }
 
-static uint32_t hash3(int x, int y, int z) {
+static uint32_t hash3(uint32_t x, uint32_t y, uint32_t z) {
   uint32_t h = mix32((uint32_t)x * 0x8DA6B343U);
   h = mix32(h ^ ((uint32_t)y * 0xD8163841U));
   return mix32(h ^ ((uint32_t)z * 0xCB1AB31FU));
@@ -99,14 +99,23 @@ static double scurve(double t) {
 
 /* The lattice cell of p and the blend weights of its eight corners. */
 typedef struct cell {
-  int ix, iy, iz;
-  double fx, fy, fz; /* fractions, 0..1 */
-  double w[8];       /* corner (i&1, i>>1&1, i>>2&1) */
+  uint32_t ix, iy, iz; /* the lattice point, modulo 2^32 as the hash reads it */
+  double fx, fy, fz;   /* fractions, 0..1 */
+  double w[8];         /* corner (i&1, i>>1&1, i>>2&1) */
 } cell;
+
+/* A lattice coordinate modulo 2^32, also far out (and for NaN or an
+ * infinity, 0), where converting it to an int would be undefined. */
+static uint32_t lattice(double f) {
+  if (f >= -2147483648.0 && f < 2147483648.0) return (uint32_t)(int32_t)f;
+  if (!isfinite(f)) return 0;
+  double m = fmod(f, 4294967296.0);
+  return (uint32_t)(m < 0 ? m + 4294967296.0 : m);
+}
 
 static void locate(vec3 p, cell *c) {
   double x = floor(p.x), y = floor(p.y), z = floor(p.z);
-  c->ix = (int)x, c->iy = (int)y, c->iz = (int)z;
+  c->ix = lattice(x), c->iy = lattice(y), c->iz = lattice(z);
   c->fx = p.x - x, c->fy = p.y - y, c->fz = p.z - z;
   double sx = scurve(c->fx), sy = scurve(c->fy), sz = scurve(c->fz);
   for (int i = 0; i < 8; i++)
@@ -126,8 +135,9 @@ static double raw_noise(vec3 p) {
   double sum = 0;
   for (int i = 0; i < 8; i++) {
     int cx = i & 1, cy = (i >> 1) & 1, cz = (i >> 2) & 1;
-    const double *e =
-        table + hash3(c.ix + cx, c.iy + cy, c.iz + cz) % TABLE_STARTS;
+    const double *e = table + hash3(c.ix + (uint32_t)cx, c.iy + (uint32_t)cy,
+                                    c.iz + (uint32_t)cz) %
+                                  TABLE_STARTS;
     sum += c.w[i] * wavelet(e, c.fx - cx, c.fy - cy, c.fz - cz);
   }
   return (sum - RAW_MEAN) * (POV_RAW_SD / RAW_SD) + POV_RAW_MEAN;
@@ -154,7 +164,8 @@ static double perlin_noise(vec3 p) {
   double sum = 0;
   for (int i = 0; i < 8; i++) {
     int cx = i & 1, cy = (i >> 1) & 1, cz = (i >> 2) & 1;
-    vec3 g = unit_gradient(hash3(c.ix + cx, c.iy + cy, c.iz + cz));
+    vec3 g = unit_gradient(
+        hash3(c.ix + (uint32_t)cx, c.iy + (uint32_t)cy, c.iz + (uint32_t)cz));
     sum += c.w[i] * v3_dot(g, v3(c.fx - cx, c.fy - cy, c.fz - cz));
   }
   return clip01(0.5 * (1.59 * sum + 0.985));
@@ -175,8 +186,9 @@ vec3 noise_vector(vec3 p) {
   double r[3] = {0, 0, 0};
   for (int i = 0; i < 8; i++) {
     int cx = i & 1, cy = (i >> 1) & 1, cz = (i >> 2) & 1;
-    const double *e =
-        table + hash3(c.ix + cx, c.iy + cy, c.iz + cz) % TABLE_STARTS;
+    const double *e = table + hash3(c.ix + (uint32_t)cx, c.iy + (uint32_t)cy,
+                                    c.iz + (uint32_t)cz) %
+                                  TABLE_STARTS;
     for (int k = 0; k < 3; k++)
       r[k] += c.w[i] * wavelet(e + 4 * k, c.fx - cx, c.fy - cy, c.fz - cz);
   }
@@ -216,7 +228,8 @@ vec3 noise_dturbulence(vec3 p, const turb_params *t) {
 }
 
 double noise_cell_random(int ix, int iy, int iz, int k) {
-  uint32_t h = mix32(hash3(ix, iy, iz) ^ (uint32_t)(k + 1) * 0x9E3779B9U);
+  uint32_t h = mix32(hash3((uint32_t)ix, (uint32_t)iy, (uint32_t)iz) ^
+                     (uint32_t)(k + 1) * 0x9E3779B9U);
   return (double)h / 4294967296.0;
 }
 
