@@ -7,6 +7,25 @@
 #include <string.h>
 #include <sys/mman.h>
 
+/* Under AddressSanitizer memory given back by arena_release is poisoned,
+ * so that a read of it is reported like a use after free (the arena
+ * reuses it, which ASan cannot see otherwise). */
+#if defined(__SANITIZE_ADDRESS__)
+#define ARENA_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ARENA_ASAN 1
+#endif
+#endif
+#ifdef ARENA_ASAN
+#include <sanitizer/asan_interface.h>
+#define POISON(p, n)   ASAN_POISON_MEMORY_REGION((p), (n))
+#define UNPOISON(p, n) ASAN_UNPOISON_MEMORY_REGION((p), (n))
+#else
+#define POISON(p, n)   ((void)(p), (void)(n))
+#define UNPOISON(p, n) ((void)(p), (void)(n))
+#endif
+
 /* Blocks are at least this big; larger requests get a block of their
  * own. */
 #define ARENA_BLOCK_BYTES (256u * 1024u)
@@ -116,6 +135,8 @@ static arena_block *block_new(size_t bs) {
 
 static void block_free(arena_block *b) {
   if (!b) return;
+  /* the memory may come back from the system for anything else */
+  UNPOISON(b->data, b->size);
 #ifdef MAP_ANONYMOUS
   if (b->mapped) {
     munmap(b, b->mapped);
@@ -143,6 +164,7 @@ static void *alloc_in(arena *a, size_t size, bool *fresh) {
     a->head = b;
   }
   void *p = b->data + b->used;
+  UNPOISON(p, size);
   if (fresh) *fresh = b->used >= b->dirty;
   b->used += size;
   if (b->used > b->dirty) b->dirty = b->used;
@@ -205,10 +227,12 @@ void arena_release(arena *a, arena_mark m) {
        a mesh's triangle) does not ask the system each time */
     block_free(a->spare);
     a->spare = a->head;
+    POISON(a->spare->data, a->spare->used);
     a->head = prev;
   }
   if (a->head) {
     a->total -= a->head->used - m.used;
+    POISON(a->head->data + m.used, a->head->used - m.used);
     a->head->used = m.used;
   }
 }
