@@ -2182,6 +2182,29 @@ static bool wrong_kind_in_block(struct lang *L, yysymbol_kind_t bad) {
 
 /* Expected tokens are listed when there are few; where an expression
  * may start (dozens of tokens) the message says "an expression". */
+/* Does any state of the parser act on this token?  A keyword of POV-Ray's
+ * that no rule uses is one scry reserves but does not have yet. */
+static bool symbol_in_grammar(yysymbol_kind_t sym) {
+  for (int s = 0; s < YYNSTATES; s++) {
+    int n = yypact[s];
+    if (yypact_value_is_default(n)) continue;
+    n += sym;
+    if (n >= 0 && n <= YYLAST && yycheck[n] == sym) return true;
+  }
+  return false;
+}
+
+/* A keyword of POV-Ray's that scry reserves but has no rule for yet:
+ * isosurface, tiling...  Not the bare words of directives (declare,
+ * while), which POV-Ray reserves too but which are written with '#'. */
+static bool is_unbuilt_keyword(yysymbol_kind_t sym) {
+  if (sym == YYSYMBOL_YYEMPTY) return false;
+  int t = yysymbol_token(sym);
+  if (t < FIRST_KEYWORD_TOKEN || t > LAST_KEYWORD_TOKEN) return false;
+  const char *name = lex_keyword_name(t);
+  return !lex_directive(name, strlen(name)) && !symbol_in_grammar(sym);
+}
+
 static int yyreport_syntax_error(const yypcontext_t *ctx, struct lang *L) {
   if (L->aborted) return 0;
   L->aborted = true;
@@ -2243,6 +2266,11 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct lang *L) {
     diag_error(*at, "unexpected %s after a string: in an expression a string "
                "can only be compared with another one (?: and arithmetic "
                "need numbers)", symbol_text(bad));
+    return 0;
+  }
+  if (is_unbuilt_keyword(bad)) {
+    diag_error(*at, "scry does not support %s yet (it is part of POV-Ray "
+               "3.7's scene language)", symbol_text(bad));
     return 0;
   }
   char msg[640];
