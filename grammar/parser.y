@@ -2195,10 +2195,14 @@ static bool symbol_in_grammar(yysymbol_kind_t sym) {
 }
 
 /* A keyword of POV-Ray's that scry reserves but has no rule for yet:
- * isosurface, tiling...  Not the bare words of directives (declare,
- * while), which POV-Ray reserves too but which are written with '#'. */
+ * isosurface, tiling..., and media outside the photons and radiosity
+ * blocks.  Not the bare words of directives (declare, while), which
+ * POV-Ray reserves too but which are written with '#'. */
 static bool is_unbuilt_keyword(yysymbol_kind_t sym) {
   if (sym == YYSYMBOL_YYEMPTY) return false;
+  /* media is a word of photons and radiosity blocks too: anywhere else it
+     starts a media block */
+  if (sym == YYTRANSLATE(K_MEDIA)) return true;
   int t = yysymbol_token(sym);
   if (t < FIRST_KEYWORD_TOKEN || t > LAST_KEYWORD_TOKEN) return false;
   const char *name = lex_keyword_name(t);
