@@ -31,7 +31,7 @@ AC_ARG_ENABLE([sanitizers],
     [build with AddressSanitizer and UndefinedBehaviorSanitizer])],
   [], [enable_sanitizers=no])
 AS_IF([test "x$enable_sanitizers" = xyes],
-  [SAN_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"],
+  [SAN_CFLAGS="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer"],
   [SAN_CFLAGS=""])
 AC_SUBST([SAN_CFLAGS])
 

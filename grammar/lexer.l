@@ -413,8 +413,8 @@ static void take_other(struct lex_state *s, const srcfile *o, uint32_t from) {
 }
 
 /* Lexes f on two threads into s (see above); false when it did not (no
- * split point, no thread, or an error in a half), with s and f as they
- * were. */
+ * split point, no thread, or a half's list of messages full), with s and
+ * f as they were. */
 static bool lex_split(srcfile *f, struct lex_state *s) {
   char *text = f->text;
   uint32_t p = f->len / 2;
