@@ -698,11 +698,9 @@ static object *light_copy(lang *L, ast *node) {
                "another object");
     return NULL;
   }
+  /* the copy has a light of its own (object_copy copies it) */
   object *o = object_copy(L->mem, src);
-  light *l = ARENA_NEW(L->mem, light);
-  *l = *object_light(src);
-  l->loc = node->loc;
-  object_more_of(L->mem, o)->light = l;
+  object_light(o)->loc = node->loc;
   o->loc = node->loc;
   for (ast *it = node->kids; it; it = it->next) eval_object_mod(L, o, it);
   return o;
@@ -1779,9 +1777,8 @@ void eval_default(lang *L, ast *node) {
   L->default_texture = NULL;
 }
 
-/* Objects that reach the scene with no texture get the default texture in
+/* The texture of shapes that reach the scene with none: the #default in
  * effect at that moment (not when they were declared). */
-/* The texture of shapes that have none, from #default. */
 static texture *leaf_default_texture(lang *L) {
   if (!L->default_texture) L->default_texture = keep_texture(L, texture_new(L));
   return L->default_texture;
