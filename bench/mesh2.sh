@@ -12,14 +12,18 @@
 #   render the same scene over a ground plane with one light, W x H
 #          (default 480x270), 2 threads for both: total wall time (parse,
 #          build and render) and the ratio;
-#   threads scry's render time (its --stats) on 1 and on 2 threads, and
-#          the speed-up (the issue's target: at least 1.8), with the
-#          load average before (on a shared machine other work takes
-#          the second core).
+#   threads scry's render time (its --stats) of the same scene at the
+#          issue's size, TW x TH (default 1920x1080), on 1 and on 2
+#          threads, TRUNS (default 3) runs of each taken in turn (1, 2,
+#          1, 2, ...), and the speed-up of the medians (the issue's
+#          target: at least 1.8), with the load average before (on a
+#          shared machine other work takes the second core).  A render
+#          of a tenth of a second (480x270) is too short to measure it:
+#          starting the threads and the last tiles weigh in.
 # One run each (RUNS=3 for a median).  Writes bench/results/mesh2.txt.
 #
 #   bench/mesh2.sh [SCRY]         default SCRY: src/scry
-#   TRIS=1000000 W=480 H=270 RUNS=1 bench/mesh2.sh
+#   TRIS=1000000 W=480 H=270 RUNS=1 TW=1920 TH=1080 TRUNS=3 bench/mesh2.sh
 #
 # Absolute times on a shared machine are noise; the ratios, measured side
 # by side, are the result.
@@ -30,6 +34,9 @@ tris=${TRIS:-1000000}
 runs=${RUNS:-1}
 w=${W:-480}
 h=${H:-270}
+tw=${TW:-1920}
+th=${TH:-1080}
+truns=${TRUNS:-3}
 out=$top/bench/results
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -141,12 +148,18 @@ command -v povray > /dev/null && have_pov=true
       printf '  images   %s\n' "$("$top/tests/tools/scry-compare" "$tmp/scry.png" "$tmp/pov.png" 2>&1 | head -1)"
     fi
   fi
-  echo "== render ${w}x${h}, scry on 1 and 2 threads (load before: $(cut -d' ' -f1-3 /proc/loadavg))"
+  echo "== render ${tw}x${th}, scry on 1 and 2 threads, median of $truns runs each (load before: $(cut -d' ' -f1-3 /proc/loadavg))"
+  for i in $(seq "$truns"); do
+    for n in 1 2; do
+      "$scry" --quiet --stats +W"$tw" +H"$th" +WT$n +O"$tmp/scry$n.png" "$tmp/mesh.pov" 2>&1 |
+        sed -n 's/^Render time *\([0-9.]*\) s.*/\1/p' >> "$tmp/render$n"
+    done
+  done
   for n in 1 2; do
-    "$scry" --quiet --stats +W"$w" +H"$h" +WT$n +O"$tmp/scry$n.png" "$tmp/mesh.pov" 2>&1 |
-      sed -n 's/^Render time *\([0-9.]*\) s.*/\1/p' > "$tmp/render$n"
-    printf '  %d thread%s %7.3f s render\n' $n "$([ $n = 1 ] && echo ' ' || echo s)" "$(cat "$tmp/render$n")"
+    sort -n "$tmp/render$n" | awk '{ t[NR] = $1 } END { print t[int((NR + 1) / 2)] }' > "$tmp/median$n"
+    printf '  %d thread%s %7.3f s render  (runs: %s)\n' $n "$([ $n = 1 ] && echo ' ' || echo s)" \
+      "$(cat "$tmp/median$n")" "$(tr '\n' ' ' < "$tmp/render$n" | sed 's/ $//')"
   done
   printf '  speed-up %7.2f  (1 thread / 2 threads; target >= 1.8)\n' \
-    "$(echo "$(cat "$tmp/render1") / $(cat "$tmp/render2")" | bc -l)"
+    "$(echo "$(cat "$tmp/median1") / $(cat "$tmp/median2")" | bc -l)"
 } | tee "$out/mesh2.txt"
