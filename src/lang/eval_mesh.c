@@ -5,6 +5,7 @@
 #include "lang/eval_mesh.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -164,10 +165,20 @@ void eval_mesh_inside(lang *L, value v, srcloc at) {
 
 /* A mesh normal as POV-Ray takes it: the zero vector becomes <1, 0, 0>
  * (with a warning, once per mesh), then it is made of unit length. */
+static bool zero_normal(vec3 n) {
+  return fabs(n.x) < MESH_EPSILON && fabs(n.y) < MESH_EPSILON &&
+         fabs(n.z) < MESH_EPSILON;
+}
+
+/* A normal as given, normalised; a zero one made <1, 0, 0> (its other
+ * components are all but zero), as POV-Ray does. */
+static vec3 normal_value(vec3 n) {
+  if (zero_normal(n)) n.x = 1;
+  return v3_norm(n);
+}
+
 static vec3 mesh_normal(mesh_parse *m, vec3 n, srcloc at) {
-  if (fabs(n.x) < MESH_EPSILON && fabs(n.y) < MESH_EPSILON &&
-      fabs(n.z) < MESH_EPSILON) {
-    n.x = 1;
+  if (zero_normal(n)) {
     if (!m->zero_normal_warned)
       diag_warning(at,
                    "a normal vector in a %s cannot be zero: changing it "
@@ -175,7 +186,7 @@ static vec3 mesh_normal(mesh_parse *m, vec3 n, srcloc at) {
                    m->mesh2 ? "mesh2" : "mesh");
     m->zero_normal_warned = true;
   }
-  return v3_norm(n);
+  return normal_value(n);
 }
 
 /* ---- mesh { triangle {...} smooth_triangle {...} } -------------------- */
@@ -552,14 +563,160 @@ void eval_mesh2_item(lang *L, const value *v, srcloc at) {
   vector_item(m, c, at);
 }
 
+/* ---- mesh2's long lists, on two threads -------------------------------- */
+
+/* A run of literal vectors of the current list (source_vector_run), to be
+ * put into their slots: item i into slot base + i of the list's array.
+ * What the items are checked against is fixed for the run. */
+typedef struct vector_run {
+  const srcfile *file;
+  uint32_t first; /* token of item 0; item i is token first + 2 i */
+  int section;
+  uint32_t base;
+  mesh_build *b;
+  uint32_t limit;     /* index lists: the indices allowed are [0, limit) */
+  bool quiet_zero;    /* a zero normal was warned of: replaced silently */
+  bool quiet_indices; /* an error was reported: bad indices are silent */
+} vector_run;
+
+/* Puts items [from, to) of the run into their slots, as vector_item
+ * would without a message; returns the first item that needs one (which
+ * vector_item then takes), or `to`.  Writes only the items' slots, so
+ * that two threads can take two parts of a run. */
+static uint32_t run_items(const vector_run *r, uint32_t from, uint32_t to) {
+  mesh_build *b = r->b;
+  uint32_t(*idx)[3] = r->section == K_FACE_INDICES     ? b->f
+                      : r->section == K_NORMAL_INDICES ? b->fn
+                                                       : b->fuv;
+  for (uint32_t i = from; i < to; i++) {
+    double c[5];
+    if (source_vector_at(r->file, r->first + 2 * i, c) == 2) c[2] = 0;
+    uint32_t slot = r->base + i;
+    switch (r->section) {
+    case K_VERTEX_VECTORS:
+      for (int k = 0; k < 3; k++) b->v[slot][k] = (float)c[k];
+      break;
+    case K_NORMAL_VECTORS: {
+      vec3 n = v3(c[0], c[1], c[2]);
+      if (zero_normal(n) && !r->quiet_zero) return i;
+      n = normal_value(n);
+      b->n[slot][0] = (float)n.x, b->n[slot][1] = (float)n.y;
+      b->n[slot][2] = (float)n.z;
+      break;
+    }
+    case K_UV_VECTORS:
+      b->uv[slot][0] = (float)c[0], b->uv[slot][1] = (float)c[1];
+      break;
+    default:
+      for (int k = 0; k < 3; k++) {
+        long v = value_to_long(c[k]);
+        bool in = v >= 0 && (unsigned long)v < r->limit;
+        if (!in && !r->quiet_indices) return i;
+        idx[slot][k] = in ? (uint32_t)v : 0;
+      }
+    }
+  }
+  return to;
+}
+
+typedef struct run_part {
+  const vector_run *r;
+  uint32_t from, to, stop;
+} run_part;
+
+static void *run_part_thread(void *arg) {
+  run_part *p = arg;
+  p->stop = run_items(p->r, p->from, p->to);
+  return NULL;
+}
+
+/* Runs at least this long are taken on two threads. */
+#define RUN_PARALLEL_MIN 32768
+
+/* Items [0, n) of the run, on two threads when there are many; returns
+ * how many of the first are taken (up to the first that needs a
+ * message). */
+static uint32_t run_take(const vector_run *r, uint32_t n) {
+  if (n < RUN_PARALLEL_MIN) return run_items(r, 0, n);
+  run_part second = {r, n / 2, n, n};
+  pthread_t thread;
+  bool threaded = pthread_create(&thread, NULL, run_part_thread, &second) == 0;
+  uint32_t stop = run_items(r, 0, n / 2);
+  if (threaded)
+    pthread_join(thread, NULL);
+  else if (stop == n / 2)
+    second.stop = run_items(r, n / 2, n);
+  return stop < n / 2 ? stop : second.stop;
+}
+
+/* Takes the literal vectors that follow, as many as the list has room
+ * for, up to the first that needs a message. */
+static void take_run(lang *L, mesh_parse *m) {
+  if (m->got >= m->want) return;
+  if (m->section == K_FACE_INDICES && m->tex_after == 2) return;
+  vector_run r = {.section = m->section, .b = m->b};
+  uint32_t n = source_vector_run(L, m->want - m->got, &r.file, &r.first);
+  if (n == 0) return;
+  mesh_build *b = m->b;
+  r.quiet_zero = m->zero_normal_warned;
+  r.quiet_indices = m->failed;
+  switch (m->section) {
+  case K_VERTEX_VECTORS:
+    mesh_build_room(b, n, 0, 0, 0);
+    r.base = b->n_v;
+    break;
+  case K_NORMAL_VECTORS:
+    mesh_build_room(b, 0, n, 0, 0);
+    r.base = b->n_n;
+    break;
+  case K_UV_VECTORS:
+    mesh_build_room(b, 0, 0, n, 0);
+    r.base = b->n_uv;
+    break;
+  case K_FACE_INDICES:
+    mesh_build_room(b, 0, 0, 0, n);
+    r.base = b->n_f;
+    r.limit = b->n_v;
+    break;
+  case K_NORMAL_INDICES:
+    r.base = m->got;
+    r.limit = b->n_n;
+    break;
+  case K_UV_INDICES:
+    r.base = m->got;
+    r.limit = b->n_uv ? b->n_uv : 1; /* as index_triple's caller */
+    break;
+  default: return;
+  }
+  uint32_t took = run_take(&r, n);
+  switch (m->section) {
+  case K_VERTEX_VECTORS: b->n_v += took; break;
+  case K_NORMAL_VECTORS: b->n_n += took; break;
+  case K_UV_VECTORS: b->n_uv += took; break;
+  case K_FACE_INDICES:
+    b->n_f += took;
+    if (took) {
+      m->tex_after = 0;
+      m->face_at = (srcloc){r.file->id, r.file->pos[r.first + 2 * (took - 1)]};
+    }
+    break;
+  }
+  m->got += took;
+  source_skip_vectors(L, took);
+}
+
 void eval_mesh2_bulk(lang *L) {
   mesh_parse *m = L->mesh;
   if (!m || !m->section || m->section == K_TEXTURE_LIST) return;
   double c[5];
   srcloc at;
   int n;
-  /* as eval_mesh2_item takes a vector (never a texture index) */
-  while ((n = source_take_vector(L, c, &at)) > 0) {
+  /* a run of items that need no message, then one item (which may need
+     one, or ends the list) as eval_mesh2_item takes a vector (never a
+     texture index) */
+  for (;;) {
+    take_run(L, m);
+    if ((n = source_take_vector(L, c, &at)) <= 0) break;
     if (!room_for_item(m, at)) continue;
     if (n == 2) c[2] = 0;
     vector_item(m, c, at);

@@ -1539,24 +1539,27 @@ value source_vector_literal(const srcfile *f, uint32_t off) {
   return value_vector(n, c);
 }
 
-int source_take_vector(lang *L, double c[5], srcloc *at) {
+/* The frame the fast path of mesh2's lists may take literal vectors
+ * from, or NULL: only when the parser holds no token and is in no state
+ * that reads them otherwise. */
+static frame *vector_frame(lang *L) {
   source *s = &L->src;
   if (L->pending_token || L->aborted || L->n_fns || s->n_frames == 0 ||
       diag_too_many())
-    return 0;
+    return NULL;
   const nested_parse *np = &L->parses[L->nesting];
-  if (np->array_state || np->start == START_FLOAT) return 0;
-  frame *f = top(L);
-  uint32_t i = f->pos;
-  if (i + 1 >= f->end || tok_kind(f->file->kind[i]) != VECTOR_LIT) return 0;
-  int next = tok_kind(f->file->kind[i + 1]);
-  if (next != ',' && next != '}') return 0;
-  /* what source_next would have recorded for the tokens taken */
-  *at = loc_of(f, i);
+  if (np->array_state || np->start == START_FLOAT) return NULL;
+  return top(L);
+}
+
+/* Takes the vector at token i, and the ',' after it when next is ',',
+ * recording what source_next would have for the tokens taken. */
+static void take_vector(lang *L, frame *f, uint32_t i, int next) {
+  srcloc at = loc_of(f, i);
   L->cur_tok_sym = L->last_tok_sym = L->prev_tok_sym = SYM_NONE;
   if (next == ',') {
     L->prev_tok = VECTOR_LIT;
-    L->prev_loc = *at;
+    L->prev_loc = at;
     L->last_tok = ',';
     L->last_loc = loc_of(f, i + 1);
     f->pos = i + 2;
@@ -1564,11 +1567,46 @@ int source_take_vector(lang *L, double c[5], srcloc *at) {
     L->prev_tok = L->last_tok;
     L->prev_loc = L->last_loc;
     L->last_tok = VECTOR_LIT;
-    L->last_loc = *at;
+    L->last_loc = at;
     f->pos = i + 1;
   }
-  s->last = L->last_loc;
+  L->src.last = L->last_loc;
+}
+
+int source_take_vector(lang *L, double c[5], srcloc *at) {
+  frame *f = vector_frame(L);
+  if (!f) return 0;
+  uint32_t i = f->pos;
+  if (i + 1 >= f->end || tok_kind(f->file->kind[i]) != VECTOR_LIT) return 0;
+  int next = tok_kind(f->file->kind[i + 1]);
+  if (next != ',' && next != '}') return 0;
+  *at = loc_of(f, i);
+  take_vector(L, f, i, next);
   return vector_components(f->file, at->off, c);
+}
+
+uint32_t source_vector_run(lang *L, uint32_t max, const srcfile **file,
+                           uint32_t *first) {
+  frame *f = vector_frame(L);
+  if (!f) return 0;
+  const uint32_t *kind = f->file->kind;
+  uint32_t i = f->pos, n = 0;
+  while (n < max && i + 1 < f->end && tok_kind(kind[i]) == VECTOR_LIT &&
+         tok_kind(kind[i + 1]) == ',')
+    i += 2, n++;
+  *file = f->file;
+  *first = f->pos;
+  return n;
+}
+
+void source_skip_vectors(lang *L, uint32_t n) {
+  if (n == 0) return;
+  frame *f = top(L);
+  take_vector(L, f, f->pos + 2 * (n - 1), ',');
+}
+
+int source_vector_at(const srcfile *f, uint32_t i, double c[5]) {
+  return vector_components(f, f->pos[i], c);
 }
 
 /* Tokens after which '<' compares instead of opening a vector. */

@@ -99,6 +99,18 @@ void source_settle(struct lang *L);
  * the parser would have and returns the vector's components in c (2 to
  * 5 of them), its place in *at; 0 (nothing taken) otherwise. */
 int source_take_vector(struct lang *L, double c[5], srcloc *at);
+/* The same for many at once: the number of vectors, at most max, that
+ * source_take_vector would take next, each followed by a comma (the
+ * vector before a '}' is left out); they are tokens *first, *first + 2,
+ * ... of *file, decoded with source_vector_at.  Nothing is taken. */
+uint32_t source_vector_run(struct lang *L, uint32_t max, const srcfile **file,
+                           uint32_t *first);
+/* Takes the first n vectors of that run, with their commas, as n calls
+ * of source_take_vector would. */
+void source_skip_vectors(struct lang *L, uint32_t n);
+/* The components (2 to 5) of literal-vector token i of f.  Reads only the
+ * file: safe on any thread. */
+int source_vector_at(const srcfile *f, uint32_t i, double c[5]);
 /* Decoding of cached tokens, as they are delivered: the symbol of the
  * identifier at `at`, the value of the number token i of f, the vector
  * of the literal-vector token at byte offset off of f. */

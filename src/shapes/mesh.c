@@ -415,6 +415,23 @@ void mesh_build_reserve(mesh_build *b, uint32_t vertices, uint32_t normals,
   if (faces) b->f = reserve(b->f, &b->cap_f, faces, sizeof *b->f);
 }
 
+/* Room for k more items past the first n. */
+static void *room(void *p, uint32_t *cap, uint32_t n, uint32_t k, size_t size) {
+  if ((uint64_t)n + k <= *cap) return p;
+  uint64_t want = (uint64_t)n + k, c = *cap ? *cap : 256;
+  while (c < want) c *= 2;
+  *cap = c < UINT32_MAX ? (uint32_t)c : UINT32_MAX;
+  return xrealloc(p, (size_t)*cap * size);
+}
+
+void mesh_build_room(mesh_build *b, uint32_t vertices, uint32_t normals,
+                     uint32_t uvs, uint32_t faces) {
+  b->v = room(b->v, &b->cap_v, b->n_v, vertices, sizeof *b->v);
+  b->n = room(b->n, &b->cap_n, b->n_n, normals, sizeof *b->n);
+  b->uv = room(b->uv, &b->cap_uv, b->n_uv, uvs, sizeof *b->uv);
+  b->f = room(b->f, &b->cap_f, b->n_f, faces, sizeof *b->f);
+}
+
 void mesh_build_push_vertex(mesh_build *b, vec3 p) {
   b->v = grow(b->v, &b->cap_v, b->n_v, sizeof *b->v);
   float *f = b->v[b->n_v++];

@@ -75,6 +75,10 @@ void mesh_build_free(mesh_build *b);
 /* Room for exactly n more items (mesh2's counts). */
 void mesh_build_reserve(mesh_build *b, uint32_t vertices, uint32_t normals,
                         uint32_t uvs, uint32_t faces);
+/* Room for at least this many more items of each list past its last
+ * (mesh2's long lists fill the slots themselves, then count them in). */
+void mesh_build_room(mesh_build *b, uint32_t vertices, uint32_t normals,
+                     uint32_t uvs, uint32_t faces);
 /* mesh2: the next item of a list, as given. */
 void mesh_build_push_vertex(mesh_build *b, vec3 p);
 void mesh_build_push_normal(mesh_build *b, vec3 n);

@@ -9,10 +9,12 @@
 #include <string.h>
 
 #include <cmocka.h>
+#include <math.h>
 
 #include "lang/diag.h"
 #include "lang/lang.h"
 #include "scene/scene.h"
+#include "shapes/mesh.h"
 #include "shapes/shape.h"
 
 static char *msgs;
@@ -171,6 +173,137 @@ static void macros(void **state) {
   assert_string_equal(messages(), "7 16\n");
 }
 
+/* ---- mesh2's long lists ----------------------------------------------- */
+
+/* A mesh2 whose lists are long enough to be read on two threads: nv
+ * vertices on a grid MESH_W wide, their normals, uv vectors, the faces
+ * <k, k + 1, k + MESH_W> and normal and uv indices that turn each face's
+ * corners (<k + MESH_W, k, k + 1>).  Item k of the vertex, normal and
+ * face lists is on line *_line + k; a face index and a normal can be made
+ * wrong (-1: none). */
+#define MESH_W 200
+typedef struct long_mesh {
+  uint32_t nv, nf;
+  long bad_face, zero_normal, zero_normal2;
+  int vertex_line, normal_line, face_line;
+} long_mesh;
+
+static void vertex_text(char *buf, size_t n, uint32_t k) {
+  snprintf(buf, n, "<%.6f, %u, %.7f>", (k % MESH_W) / 7.0, k / MESH_W,
+           (k * 7 % 13) / 3.0);
+}
+
+static char *long_mesh_text(long_mesh *m) {
+  char *text = NULL;
+  size_t len = 0;
+  FILE *f = open_memstream(&text, &len);
+  int line = 1;
+  char v[96];
+  m->nf = m->nv - MESH_W;
+  fprintf(f, "mesh2 {\nvertex_vectors { %u,\n", m->nv), line += 2;
+  m->vertex_line = line;
+  for (uint32_t k = 0; k < m->nv; k++, line++) {
+    vertex_text(v, sizeof v, k);
+    fprintf(f, "%s,\n", v);
+  }
+  fprintf(f, "}\nnormal_vectors { %u,\n", m->nv), line += 2;
+  m->normal_line = line;
+  for (uint32_t k = 0; k < m->nv; k++, line++)
+    if ((long)k == m->zero_normal || (long)k == m->zero_normal2)
+      fprintf(f, "<0, 0, 1e-11>,\n");
+    else
+      fprintf(f, "<%u, 1, -2.5>,\n", k % 5);
+  fprintf(f, "}\nuv_vectors { %u,\n", m->nv), line += 2;
+  for (uint32_t k = 0; k < m->nv; k++, line++) fprintf(f, "<%u, 0.5>,\n", k);
+  fprintf(f, "}\nface_indices { %u,\n", m->nf), line += 2;
+  m->face_line = line;
+  for (uint32_t k = 0; k < m->nf; k++, line++)
+    fprintf(f, "<%u, %ld, %u>,\n", k,
+            (long)k == m->bad_face ? -1L : (long)k + 1, k + MESH_W);
+  fprintf(f, "}\nnormal_indices { %u,\n", m->nf);
+  for (uint32_t k = 0; k < m->nf; k++)
+    fprintf(f, "<%u, %u, %u>,\n", k + MESH_W, k, k + 1);
+  fprintf(f, "}\nuv_indices { %u,\n", m->nf);
+  for (uint32_t k = 0; k < m->nf; k++)
+    fprintf(f, "<%u, %u, %u>,\n", k + MESH_W, k, k + 1);
+  fprintf(f, "}\n}\n");
+  fclose(f);
+  return text;
+}
+
+/* Every item lands where one read at a time would put it. */
+static void mesh2_long_lists(void **state) {
+  (void)state;
+  long_mesh lm = {
+      .nv = 80000, .bad_face = -1, .zero_normal = -1, .zero_normal2 = -1};
+  char *text = long_mesh_text(&lm);
+  assert_true(parse(text));
+  free(text);
+  assert_string_equal(messages(), "");
+  assert_int_equal(sc.n_objects, 1);
+  const mesh_data *d = mesh_data_of(sc.objects[0]);
+  assert_int_equal(d->n_verts, lm.nv);
+  assert_int_equal(d->n_normals, lm.nv);
+  assert_int_equal(d->n_uv, lm.nv);
+  assert_int_equal(d->n_tris, lm.nf);
+  for (uint32_t k = 0; k < lm.nv; k++) {
+    char v[96];
+    vertex_text(v, sizeof v, k);
+    char *p = v + 1;
+    for (int a = 0; a < 3; a++) {
+      float want = (float)strtod(p, &p);
+      p++; /* the comma */
+      if (d->v[k][a] != want)
+        fail_msg("vertex %u[%d] is %.9g, not %.9g", k, a, d->v[k][a], want);
+    }
+    double x = k % 5, len = sqrt(x * x + 1 + 6.25);
+    if (fabs(d->n[k][0] - x / len) > 1e-6 ||
+        fabs(d->n[k][2] + 2.5 / len) > 1e-6)
+      fail_msg("normal %u is <%g, %g, %g>", k, d->n[k][0], d->n[k][1],
+               d->n[k][2]);
+    if (d->uv[k][0] != (float)k || d->uv[k][1] != 0.5f)
+      fail_msg("uv vector %u is <%g, %g>", k, d->uv[k][0], d->uv[k][1]);
+  }
+  /* the faces are in the hierarchy's order: each once */
+  unsigned char *seen = calloc(lm.nf, 1);
+  for (uint32_t i = 0; i < d->n_tris; i++) {
+    const uint32_t *t = d->tri[i], *n = d->tri_n[i], *uv = d->tri_uv[i];
+    uint32_t k = t[0];
+    if (k >= lm.nf || seen[k] || t[1] != k + 1 || t[2] != k + MESH_W)
+      fail_msg("triangle %u is <%u, %u, %u>", i, t[0], t[1], t[2]);
+    if (n[0] != k + MESH_W || n[1] != k || n[2] != k + 1 ||
+        uv[0] != k + MESH_W || uv[1] != k || uv[2] != k + 1)
+      fail_msg("triangle %u's normal or uv indices are wrong", i);
+    seen[k] = 1;
+  }
+  free(seen);
+}
+
+/* A wrong item late in a long list is reported at its own place, and only
+ * the first wrong face; a zero normal is warned of once. */
+static void mesh2_long_list_messages(void **state) {
+  (void)state;
+  long_mesh lm = {.nv = 80000,
+                  .bad_face = 70000,
+                  .zero_normal = 60001,
+                  .zero_normal2 = 70000};
+  char *text = long_mesh_text(&lm);
+  assert_false(parse(text));
+  free(text);
+  char want[512];
+  snprintf(want, sizeof want,
+           "t.pov:%d:1: warning: a normal vector in a mesh2 cannot be zero: "
+           "changing it to <1, 0, 0>, as POV-Ray does\n"
+           " <0, 0, 1e-11>,\n"
+           " ^\n"
+           "t.pov:%d:1: error: vertex index -1 is out of range: this mesh2 "
+           "has 80000 vertices (0 to 79999)\n"
+           " <70000, -1, 70200>,\n"
+           " ^\n",
+           lm.normal_line + 60001, lm.face_line + 70000);
+  assert_string_equal(messages(), want);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test_setup_teardown(parses_objects_and_camera, setup,
@@ -189,6 +322,9 @@ int main(void) {
                                       teardown),
       cmocka_unit_test_setup_teardown(type_errors_name_kinds, setup, teardown),
       cmocka_unit_test_setup_teardown(macros, setup, teardown),
+      cmocka_unit_test_setup_teardown(mesh2_long_lists, setup, teardown),
+      cmocka_unit_test_setup_teardown(mesh2_long_list_messages, setup,
+                                      teardown),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
