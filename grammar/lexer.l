@@ -503,8 +503,8 @@ bool lex_file(srcfile *f) {
       diag_error(at, "%s", st.error_msg[i]);
   }
   if (st.cap > f->n_tok) {
-    f->kind = realloc(f->kind, f->n_tok * sizeof *f->kind);
-    f->pos = realloc(f->pos, f->n_tok * sizeof *f->pos);
+    f->kind = xrealloc(f->kind, f->n_tok * sizeof *f->kind);
+    f->pos = xrealloc(f->pos, f->n_tok * sizeof *f->pos);
   }
   return st.ok;
 }

@@ -153,6 +153,7 @@ static int render_and_write(const options *o, scene *s, const char *out,
 }
 
 int main(int argc, char **argv) {
+  mem_setup();
   options o;
   options_init(&o);
   if (options_parse(&o, argc, argv) != OPTIONS_OK) {

@@ -498,15 +498,11 @@ static void build_root(build *bd, uint32_t n, const bounds *bn) {
   bd->n_nodes = h[1].bd.n_nodes; /* the left half's unused range stays */
 }
 
-/* Nodes are read in pairs of 32 bytes: the array is aligned to a line. */
-#define BVH_LINE 64
-
+/* Nodes are read in pairs of 32 bytes: the array is aligned to a line
+ * (xmalloc_lines). */
 bvh_node *bvh_build_items(bvh_item *items, uint32_t n, uint32_t *n_nodes) {
   size_t bytes = ((size_t)2 * n + 2) * sizeof(bvh_node);
-  bvh_node *nodes =
-      aligned_alloc(BVH_LINE, (bytes + BVH_LINE - 1) & ~(size_t)(BVH_LINE - 1));
-  if (!nodes) nodes = xmalloc(bytes); /* unaligned is only slower */
-  if (bytes >= MEM_HUGE_MIN) mem_advise_huge(nodes, bytes);
+  bvh_node *nodes = xmalloc_lines(bytes);
   build bd = {items, nodes, 0};
   bounds bn = bounds_of(&bd, 0, n);
   build_root(&bd, n, &bn);

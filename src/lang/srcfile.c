@@ -66,14 +66,11 @@ static char *read_all(const char *path, uint32_t *len) {
   if (fstat(fileno(fp), &st) == 0 && S_ISREG(st.st_mode) &&
       st.st_size < MAX_FILE_BYTES)
     cap = (size_t)st.st_size + 3;
-  char *buf = malloc(cap);
-  if (!buf) abort();
-  if (cap >= MEM_HUGE_MIN) mem_advise_huge(buf, cap);
+  char *buf = xmalloc(cap);
   for (;;) {
     if (cap - n < 3) {
       cap *= 2;
-      buf = realloc(buf, cap);
-      if (!buf) abort();
+      buf = xrealloc(buf, cap);
     }
     size_t got = fread(buf + n, 1, cap - n - 2, fp);
     n += got;

@@ -6,6 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/mman.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 /* Under AddressSanitizer memory given back by arena_release is poisoned,
  * so that a read of it is reported like a use after free (the arena
@@ -57,10 +60,64 @@ void mem_advise_huge(void *p, size_t n) {
 #endif
 }
 
+/* A big block is a mapping of its own (glibc's malloc maps it, with a
+ * header of MAP_HEADER bytes before the block and its length rounded to
+ * whole pages), and Linux puts a mapping whose length is a multiple of
+ * 2 MiB on a 2 MiB boundary.  So a big request is made a little larger,
+ * to such a length: then every page of the block can be a huge page, not
+ * only those inside its first and last 2 MiB boundaries (a block of 6 MiB
+ * otherwise has about 2 MiB in small pages: 500 page faults, each several
+ * microseconds on a virtual machine).  Where the allocator does not work
+ * that way the block is only larger than asked for. */
+#define HUGE_PAGE ((size_t)2 << 20)
+#if defined(__linux__) && !defined(MADV_COLLAPSE)
+#define MADV_COLLAPSE 25
+#endif
+#define MAP_HEADER 16u
+#define MAP_PAGE   4096u
+
+static size_t huge_request(size_t n) {
+  if (n < MEM_HUGE_MIN || n > SIZE_MAX / 2) return n ? n : 1;
+  return (n + MAP_PAGE + HUGE_PAGE - 1) / HUGE_PAGE * HUGE_PAGE - MAP_PAGE;
+}
+
+/* Advises a block of huge_request(n) bytes at p: the whole mapping when
+ * it is what huge_request arranged, else the huge pages inside it. */
+static void advise_block(void *p, size_t n) {
+  if (n < MEM_HUGE_MIN) return;
+#ifdef MADV_HUGEPAGE
+  uintptr_t start = (uintptr_t)p - MAP_HEADER;
+  if (start % HUGE_PAGE == 0) {
+    (void)madvise((void *)start, n + MAP_PAGE, MADV_HUGEPAGE);
+    /* malloc wrote its header before the advice, so that the first 2 MiB
+       would stay in small pages: made one huge page now (Linux 6.1 on) */
+    (void)madvise((void *)start, HUGE_PAGE, MADV_COLLAPSE);
+    return;
+  }
+#endif
+  mem_advise_huge(p, n);
+}
+
+void mem_setup(void) {
+#ifdef M_MMAP_THRESHOLD
+  (void)mallopt(M_MMAP_THRESHOLD, MEM_MAP_MIN);
+#endif
+}
+
 void *xmalloc(size_t n) {
-  void *p = malloc(n ? n : 1);
+  size_t want = huge_request(n);
+  void *p = malloc(want);
   if (!p) out_of_memory(n);
-  if (n >= MEM_HUGE_MIN) mem_advise_huge(p, n);
+  advise_block(p, want);
+  return p;
+}
+
+void *xmalloc_lines(size_t n) {
+  bool big = n >= MEM_HUGE_MIN && n <= SIZE_MAX / 2;
+  size_t align = big ? HUGE_PAGE : 64;
+  void *p = aligned_alloc(align, (n + align - 1) / align * align);
+  if (!p) out_of_memory(n);
+  if (big) mem_advise_huge(p, (n + align - 1) / align * align);
   return p;
 }
 
@@ -71,9 +128,10 @@ void *xcalloc(size_t n, size_t size) {
 }
 
 void *xrealloc(void *p, size_t n) {
-  p = realloc(p, n ? n : 1);
+  size_t want = huge_request(n);
+  p = realloc(p, want);
   if (!p) out_of_memory(n);
-  if (n >= MEM_HUGE_MIN) mem_advise_huge(p, n);
+  advise_block(p, want);
   return p;
 }
 

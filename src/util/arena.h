@@ -47,6 +47,9 @@ void arena_free(arena *a);
 /* malloc and friends that end the program with a message when memory
  * runs out: there is no useful recovery from that in a renderer. */
 void *xmalloc(size_t n);
+/* Memory on a 64-byte boundary (a cache line), freed with free(); a big
+ * block (MEM_HUGE_MIN bytes or more) on a 2 MiB boundary, in huge pages. */
+void *xmalloc_lines(size_t n);
 void *xcalloc(size_t n, size_t size);
 void *xrealloc(void *p, size_t n);
 char *xstrdup(const char *s);
@@ -55,8 +58,16 @@ char *xstrdup(const char *s);
  * filled once (a scene file's text, its tokens, a mesh) then takes one
  * page fault per 2 MiB instead of one per 4 KiB, which on a virtual
  * machine is a large part of reading a big mesh.  xmalloc and xrealloc do
- * it for blocks of MEM_HUGE_MIN bytes or more. */
+ * it for blocks of MEM_HUGE_MIN bytes or more, which they also make a
+ * little larger so that all of such a block can be in huge pages. */
 #define MEM_HUGE_MIN (4u << 20)
 void mem_advise_huge(void *p, size_t n);
+/* Called once at the start of a program: blocks of MEM_MAP_MIN bytes or
+ * more are mappings of their own, always.  (glibc's malloc otherwise
+ * raises that size to the size of each such block freed, up to 32 MiB,
+ * and the big arrays made after that come from its heap, in small
+ * pages.) */
+#define MEM_MAP_MIN (1u << 20)
+void mem_setup(void);
 
 #endif
