@@ -8,16 +8,12 @@
 bool framebuf_init(framebuf *fb, int width, int height) {
   fb->width = width;
   fb->height = height;
-  size_t count = (size_t)width * (size_t)height;
-  fb->px = calloc(count, sizeof *fb->px);
-  if (!fb->px) return false;
   /* The render threads touch the image first.  In 4 KiB pages a
    * 1920x1080 image is 12,000 page faults, taken while rendering and
    * slower on two threads than on one (a tenth of a simple scene's
    * render time on one thread, more on two); in 2 MiB pages it is 25. */
-  if (count * sizeof *fb->px >= MEM_HUGE_MIN)
-    mem_advise_huge(fb->px, count * sizeof *fb->px);
-  return true;
+  fb->px = mem_calloc((size_t)width * (size_t)height, sizeof *fb->px);
+  return fb->px != NULL;
 }
 
 void framebuf_free(framebuf *fb) {
@@ -28,7 +24,7 @@ void framebuf_free(framebuf *fb) {
 bool image8_init(image8 *img, int width, int height) {
   img->width = width;
   img->height = height;
-  img->px = calloc((size_t)width * (size_t)height * 3, 1);
+  img->px = mem_calloc((size_t)width * (size_t)height, 3);
   return img->px != NULL;
 }
 

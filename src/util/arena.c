@@ -121,8 +121,16 @@ void *xmalloc_lines(size_t n) {
   return p;
 }
 
+void *mem_calloc(size_t n, size_t size) {
+  if (size && n > SIZE_MAX / size) return NULL;
+  size_t want = huge_request(n * size);
+  void *p = calloc(want, 1);
+  if (p) advise_block(p, want);
+  return p;
+}
+
 void *xcalloc(size_t n, size_t size) {
-  void *p = calloc(n ? n : 1, size ? size : 1);
+  void *p = mem_calloc(n, size);
   if (!p) out_of_memory(n * size);
   return p;
 }

@@ -51,6 +51,8 @@ void *xmalloc(size_t n);
  * block (MEM_HUGE_MIN bytes or more) on a 2 MiB boundary, in huge pages. */
 void *xmalloc_lines(size_t n);
 void *xcalloc(size_t n, size_t size);
+/* calloc, in huge pages when big as xmalloc; NULL when out of memory. */
+void *mem_calloc(size_t n, size_t size);
 void *xrealloc(void *p, size_t n);
 char *xstrdup(const char *s);
 /* Asks the system to back the whole 2 MiB pages inside [p, p + n) with
