@@ -7,9 +7,13 @@
 #          spheres in 2^DEPTH-1 unions (DEPTH 16: 131,071 spheres)
 # scry runs with --parse-only (read, evaluate, build the scene, no render);
 # POV-Ray renders one pixel and its own "Parse Time" is taken, which leaves
-# out its start-up and bounding.  The ratio is POV-Ray's parse time over
-# scry's whole run (above 1: scry is faster); peak memory is that of the
-# whole process (GNU time), and for mesh2 it is also given per triangle.
+# out its start-up and bounding.  Two ratios are printed (above 1: scry is
+# faster): POV-Ray's parse time over scry's own (its --stats "Parse time":
+# reading, lexing, parsing, evaluating and building the scene, like for
+# like), and over scry's whole run (with the start and end of the process
+# and of this script's timing around it, some 5-10 ms).  Peak memory is
+# that of the whole process (GNU time), and for mesh2 it is also given per
+# triangle.
 #
 #   bench/parse.sh [SCRY]          default SCRY: src/scry
 #   RUNS=3 TRIS=1000000 LOOP=1000000 DEPTH=16 ONLY="loop tree" bench/parse.sh
@@ -94,7 +98,9 @@ object { Tree($depth, <0, 0, 0>) pigment { rgb 1 } }
 EOF
 }
 
-# Runs a command $runs times; prints "seconds peak-KB" of the median run.
+# Runs scry $runs times; prints "seconds peak-KB own-seconds" of the
+# median run by the whole run's time, and the median of its own parse
+# times (--stats) as a fourth field.
 measure() {
   for i in $(seq "$runs"); do
     start=$(date +%s.%N)
@@ -105,8 +111,13 @@ measure() {
       echo 0 > "$tmp/mem"
     fi
     end=$(date +%s.%N)
-    echo "$(echo "$end - $start" | bc) $(tail -1 "$tmp/mem")"
-  done | sort -n | awk '{ t[NR] = $0 } END { print t[int((NR + 1) / 2)] }'
+    own=$(sed -n 's/^Parse time *\([0-9.]*\) s.*/\1/p' "$tmp/out.log")
+    echo "$(echo "$end - $start" | bc) $(tail -1 "$tmp/mem") ${own:-0}"
+  done > "$tmp/runs"
+  own=$(awk '{ print $3 }' "$tmp/runs" | sort -n |
+    awk '{ t[NR] = $1 } END { print t[int((NR + 1) / 2)] }')
+  sort -n "$tmp/runs" |
+    awk -v own="$own" '{ t[NR] = $1 " " $2 } END { print t[int((NR + 1) / 2)], own }'
 }
 
 # POV-Ray's own parse time over $runs runs (median), from its statistics.
@@ -129,10 +140,11 @@ for b in $only; do
   [ "$b" = loop ] && label="loop ($loop spheres)"
   [ "$b" = tree ] && label="tree (depth $depth, $((2 * (1 << depth) - 1)) spheres)"
   echo "== $label"
-  if r=$(measure "$scry" --parse-only --quiet "$file"); then
-    t_scry=${r% *}
-    kb=${r#* }
-    printf '  scry     %8.3f s  %8d KB' "$t_scry" "$kb"
+  if r=$(measure "$scry" --parse-only --quiet --stats "$file"); then
+    set -- $r
+    t_scry=$1 kb=$2 t_own=$3
+    printf '  scry     %8.3f s  its own parse time; whole run %.3f s  %d KB' \
+      "$t_own" "$t_scry" "$kb"
     [ "$b" = mesh2 ] && [ "$kb" -gt 0 ] &&
       printf '  (%d bytes per triangle)' "$((kb * 1024 / $(cat "$tmp/mesh2.count")))"
     echo
@@ -145,8 +157,8 @@ for b in $only; do
     if t_pov=$(pov_parse_time "$file"); then
       printf '  POV-Ray  %8.3f s  (its parse time)\n' "$t_pov"
       [ -n "$t_scry" ] &&
-        printf '  ratio    %8.2f  (POV-Ray parse time / scry time)\n' \
-          "$(echo "$t_pov / $t_scry" | bc -l)"
+        printf '  ratio    %8.2f  (POV-Ray parse time / scry parse time); %.2f by scry'"'"'s whole run\n' \
+          "$(echo "$t_pov / $t_own" | bc -l)" "$(echo "$t_pov / $t_scry" | bc -l)"
     else
       echo "  POV-Ray  failed:"
       sed 's/^/    /' "$tmp/pov.log" | tail -5

@@ -216,6 +216,8 @@ int main(int argc, char **argv) {
     status = EXIT_SCENE;
   } else if (!o.parse_only) {
     status = render_and_write(&o, &s, out, parse_time);
+  } else if (o.stats) {
+    fprintf(stderr, "Parse time   %10.3f s\n", parse_time);
   }
   scene_free(&s);
   srcfile_free_all();
