@@ -3,9 +3,10 @@
 #
 #   parse  a mesh2 of about TRIS triangles (default 1,000,000: a finely
 #          tessellated sphere and torus with vertex normals) read and its
-#          hierarchy built: scry's whole --parse-only run against POV-Ray's
-#          own "Parse Time" (one pixel rendered, -D), which includes its
-#          mesh hierarchy; and scry's memory per triangle: the peak
+#          hierarchy built: scry's own parse time (--parse-only --stats),
+#          and its whole run, against POV-Ray's own "Parse Time" (one
+#          pixel rendered, -D), which includes its mesh hierarchy; and
+#          scry's memory per triangle: the peak
 #          resident size of that run less that of the same scene without
 #          the mesh, over the number of triangles (the issue's target is
 #          under 200 bytes a triangle);
@@ -96,15 +97,19 @@ gen 1 > "$tmp/mesh.pov" 2> "$tmp/count"
 gen 0 > "$tmp/empty.pov" 2> /dev/null
 count=$(cat "$tmp/count")
 
-# "seconds peak-KB" of the median of $runs runs of a command.
+# "seconds peak-KB" of the median of $runs runs of a command; the median
+# of scry's own parse times (when it prints one, --stats) in $tmp/own.
 measure() {
+  : > "$tmp/owns"
   for i in $(seq "$runs"); do
     start=$(date +%s.%N)
     /usr/bin/time -f '%M' -o "$tmp/mem" "$@" > "$tmp/out.log" 2>&1 ||
       { cat "$tmp/out.log" >&2; return 1; }
     end=$(date +%s.%N)
+    sed -n 's/^Parse time *\([0-9.]*\) s.*/\1/p' "$tmp/out.log" >> "$tmp/owns"
     echo "$(echo "$end - $start" | bc) $(tail -1 "$tmp/mem")"
   done | sort -n | awk '{ t[NR] = $0 } END { print t[int((NR + 1) / 2)] }'
+  sort -n "$tmp/owns" | awk '{ t[NR] = $1 } END { print t[int((NR + 1) / 2)] }' > "$tmp/own"
 }
 
 # POV-Ray's own parse time (median of $runs runs), from its statistics.
@@ -121,18 +126,20 @@ command -v povray > /dev/null && have_pov=true
 {
   echo "mesh2 of $count triangles ($(wc -c < "$tmp/mesh.pov") bytes of text), median of $runs run(s)"
   echo "== parse and build"
-  r=$(measure "$scry" --parse-only --quiet "$tmp/mesh.pov")
+  r=$(measure "$scry" --parse-only --quiet --stats "$tmp/mesh.pov")
+  t_own=$(cat "$tmp/own")
   base=$(measure "$scry" --parse-only --quiet "$tmp/empty.pov")
   t_scry=${r% *}
   kb=${r#* }
   kb0=${base#* }
-  printf '  scry     %8.3f s  peak %d KB, %d KB without the mesh: %d bytes per triangle\n' \
-    "$t_scry" "$kb" "$kb0" "$(((kb - kb0) * 1024 / count))"
+  printf '  scry     %8.3f s  its own parse time; whole run %.3f s\n' "$t_own" "$t_scry"
+  printf '           peak %d KB, %d KB without the mesh: %d bytes per triangle\n' \
+    "$kb" "$kb0" "$(((kb - kb0) * 1024 / count))"
   if $have_pov; then
     t_pov=$(pov_parse "$tmp/mesh.pov")
     printf '  POV-Ray  %8.3f s  (its Parse Time)\n' "$t_pov"
-    printf '  ratio    %8.2f  (POV-Ray parse time / scry time; target >= 10)\n' \
-      "$(echo "$t_pov / $t_scry" | bc -l)"
+    printf '  ratio    %8.2f  (POV-Ray parse time / scry parse time; target >= 10); %.2f by scry'"'"'s whole run\n' \
+      "$(echo "$t_pov / $t_own" | bc -l)" "$(echo "$t_pov / $t_scry" | bc -l)"
   fi
   echo "== render ${w}x${h}, 2 threads, total wall time"
   r=$(measure "$scry" --quiet +W"$w" +H"$h" +WT2 +O"$tmp/scry.png" "$tmp/mesh.pov")
