@@ -413,6 +413,12 @@ start:
 | START_COND '(' full ')'     { L->result = $3; YYACCEPT; }
 | START_ARG arg_value ','     { L->result = $2; L->result_term = ','; YYACCEPT; }
 | START_ARG arg_value ')'     { L->result = $2; L->result_term = ')'; YYACCEPT; }
+/* POV-Ray reads the comma between two macro arguments as optional
+ * (M(<1, 2, 3> 0.5), as VMD writes): the token read ahead begins the
+ * next argument */
+| START_ARG arg_value %prec OPT_COMMA
+    { if (yychar != YYEMPTY && yychar != END) source_unget(L, yychar, &yylval, yylloc);
+      L->result = $2; L->result_term = 0; YYACCEPT; }
 | START_FLOAT expr ';'        { L->result = $2; YYACCEPT; }
 /* #version 3.7 with no ';': POV-Ray warns and goes on, and so does scry;
  * the token read ahead belongs to what follows */

@@ -1171,6 +1171,19 @@ static bool parse_macro_arg(lang *L, macro_arg *a, int *term) {
   return nested_value(L, START_ARG, &a->val, term);
 }
 
+/* After argument n of a call of m with no comma after it: is the next
+ * token one that may begin another argument?  Reported when not. */
+static bool more_args(lang *L, const macro_def *m, int n) {
+  frame *f = top(L);
+  int k = L->pending_token ? L->pending_token : raw_peek(L, 0);
+  if (k != ';' && k != '}' && k != ']') return true;
+  srcloc at = L->pending_token ? L->pending_loc : loc_of(f, f->pos);
+  diag_error(at, "expected ',' or ')' after argument %d of macro %s", n,
+             sym_name(m->name));
+  L->aborted = true;
+  return false;
+}
+
 static void call_macro(lang *L, const macro_def *m, srcloc at) {
   if (raw_peek(L, 0) != '(') {
     diag_error(at, "macro %s needs its arguments: %s(...)", sym_name(m->name),
@@ -1197,7 +1210,13 @@ static void call_macro(lang *L, const macro_def *m, srcloc at) {
       if (n < m->n_params) args[n] = a;
       n++;
       if (term == ')') break;
-      if (raw_peek(L, 0) == ')') { /* a trailing comma, as POV-Ray allows */
+      /* term 0: no comma before the next argument, which POV-Ray allows;
+         but what follows must be one */
+      if (term == 0 && !more_args(L, m, n)) {
+        if (args != few) free(args);
+        return;
+      }
+      if (term == ',' && raw_peek(L, 0) == ')') { /* a trailing comma */
         top(L)->pos++;
         break;
       }
@@ -1502,6 +1521,18 @@ void source_push_back(lang *L, int token, const void *lvalp, srcloc loc) {
   L->pending_has_value = true;
   memcpy(L->pending_lval, lvalp, sizeof(YYSTYPE));
   L->pending_loc = loc;
+}
+
+void source_unget(lang *L, int token, const void *lvalp, srcloc loc) {
+  if (!L->pending_token && L->src.n_frames > 0) {
+    frame *f = top(L);
+    if (f->pos > 0 && f->file->id == loc.file &&
+        f->file->pos[f->pos - 1] == loc.off) {
+      f->pos--;
+      return;
+    }
+  }
+  source_push_back(L, token, lvalp, loc);
 }
 
 static const char *skip_space(const char *p) {

@@ -78,6 +78,11 @@ void source_free(struct lang *L);
 void source_push_file(struct lang *L, srcfile *f, srcloc from, bool scoped);
 /* Next token for the parser; 0 at the end of the input. */
 int source_next(struct lang *L, void *lval, srcloc *loc);
+/* Gives back the token the parser read ahead: the current frame steps
+ * back over it when it was that frame's last token (so that it is read
+ * again as it first was: an identifier by reference in a macro call),
+ * else it is pushed back (source_push_back). */
+void source_unget(struct lang *L, int token, const void *lval, srcloc loc);
 /* Gives a token back: the next source_next() returns it, with its value
  * (a YYSTYPE) and place.  For a parse that ends on a token it read ahead
  * but does not own (#version 3.7 with no ';'). */
