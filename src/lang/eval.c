@@ -1283,6 +1283,16 @@ static object *eval_object(lang *L, ast *node) {
       eval_object_mod(L, o, it);
   }
   if (node->kind == K_LIGHT_GROUP) promote_group_lights(L, o, global_lights);
+  if (!o->tex && o->more && o->more->interior_tex) {
+    /* as POV-Ray: an #default texture does not count */
+    srcloc at = node->loc;
+    for (ast *it = mods; it; it = it->next)
+      if (it->kind == K_INTERIOR_TEXTURE || it->kind == K_MATERIAL)
+        at = it->loc;
+    diag_error(at, "an interior_texture needs a texture of the object's own "
+                   "(its outside), as in POV-Ray");
+    return NULL;
+  }
   return keep_object(L, o);
 }
 
@@ -2038,7 +2048,6 @@ static void consider(void *ud, sym_id s) {
 }
 
 void eval_undeclared(lang *L, srcloc at) {
-  (void)L;
   srcfile *f = srcfile_get(at.file);
   char name[128] = "?";
   if (f) {
@@ -2056,4 +2065,14 @@ void eval_undeclared(lang *L, srcloc at) {
                best.best);
   else
     diag_error(at, "undeclared identifier '%s'", name);
+  /* #declare V = <1, 2, 3> #debug vstr(3, V, ...): the directive runs
+     while the value still waits for its ';' */
+  if (f && L->declaring != SYM_NONE && L->nesting > L->declaring_nesting &&
+      L->parses[L->nesting].start != START_ARG &&
+      source_ident_at(at) == L->declaring)
+    diag_note(L->declaring_at,
+              "%s is being declared here, and its value has no ';' before "
+              "the directive that uses it (POV-Ray needs ';' after a float, "
+              "vector or color declaration)",
+              name);
 }

@@ -88,6 +88,7 @@ static void run(parse_job *job) {
   L.default_pigment = &pigment_default;
   /* what `version` reads before any #version: POV-Ray 3.7's own */
   L.version = 3.7;
+  L.declaring = SYM_NONE;
   parser_init();
   source_init(&L);
   char *dir = dir_of(job->f->path);

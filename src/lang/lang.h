@@ -141,6 +141,11 @@ typedef struct lang {
   struct xcache *xc;
   /* the array element last delivered as UNDEFINED_ELEM, for messages */
   char undefined_elem[128];
+  /* the identifier a #declare or #local is reading the value of (and
+     where), for a message when a directive inside the value uses it */
+  sym_id declaring;
+  srcloc declaring_at;
+  int declaring_nesting; /* the nesting of the parse of that value */
 } lang;
 
 /* Parses path into s.  Returns false if any error was reported. */

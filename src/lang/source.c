@@ -731,7 +731,15 @@ static void do_declare(lang *L, bool local, srcloc at) {
   /* the scope the #local is read in: a value that a macro gives ends
      inside the macro's own scope */
   uint32_t level = scope_level();
-  if (!nested_value(L, START_DECL, &v, NULL)) return;
+  sym_id outer = L->declaring;
+  srcloc outer_at = L->declaring_at;
+  int outer_nesting = L->declaring_nesting;
+  L->declaring = s, L->declaring_at = nat;
+  L->declaring_nesting = L->nesting + 1;
+  bool got = nested_value(L, START_DECL, &v, NULL);
+  L->declaring = outer, L->declaring_at = outer_at;
+  L->declaring_nesting = outer_nesting;
+  if (!got) return;
   if (!declare_layers(L, &v, frame)) return;
   skip_optional_semicolon(L, &v, frame);
   if (v.kind == VAL_NONE) return;
