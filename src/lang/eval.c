@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "lang/eval_mesh.h"
 #include "lang/evaltex.h"
@@ -14,6 +15,9 @@
 #include "lang/srcfile.h"
 #include "lang/symtab.h"
 #include "parser.h"
+
+/* Where Debian's povray-includes puts POV-Ray's include files and fonts. */
+#define POVRAY_INCLUDE_DIR "/usr/share/povray-3.7/include"
 #include "shapes/mesh.h"
 #include "shapes/shape.h"
 #include "shapes/ttf.h"
@@ -1037,6 +1041,13 @@ static object *eval_text(lang *L, ast *node) {
                "cannot find the font file '%s' (looked in the scene's "
                "folder, the +L folders and scry's include folder)",
                name);
+    /* POV-Ray's own fonts (timrom.ttf, cyrvetic.ttf...) are not scry's */
+    char pov[512];
+    snprintf(pov, sizeof pov, "%s/%s", POVRAY_INCLUDE_DIR, name);
+    if (!strchr(name, '/') && access(pov, R_OK) == 0)
+      diag_note(node->loc,
+                "POV-Ray's copy is in %s: add +L%s to read it from there",
+                POVRAY_INCLUDE_DIR, POVRAY_INCLUDE_DIR);
     return NULL;
   }
   char err[512];
