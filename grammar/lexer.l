@@ -212,7 +212,10 @@ static void number(struct lex_state *s, const char *text, uint32_t off) {
  * lexed again (false). */
 static bool vector_literal(struct lex_state *s, uint32_t off) {
   srcfile *f = s->file;
-  if (f->n_tok > 0 && source_ends_operand(tok_kind(f->kind[f->n_tok - 1]))) {
+  /* after a literal vector, another opens (vrotate(<1, 0, 0> <0, 90, 0>),
+     as POV-Ray reads it): comparing two vectors means nothing */
+  int before = f->n_tok > 0 ? tok_kind(f->kind[f->n_tok - 1]) : 0;
+  if (before != VECTOR_LIT && f->n_tok > 0 && source_ends_operand(before)) {
     emit(s, '<', off);
     return false;
   }

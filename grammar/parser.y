@@ -428,11 +428,11 @@ start:
       if (yychar != YYEMPTY && yychar != END) source_push_back(L, yychar, &yylval, yylloc);
       L->result = $2; YYACCEPT; }
 | START_STRING string         { L->result = $2; YYACCEPT; }
-| START_FOR expr ',' expr ')' { L->result = expr_pack(L, @2, 2, V2($2, $4)); YYACCEPT; }
-| START_FOR expr ',' expr ',' expr ')'
+| START_FOR expr opt_comma expr ')' { L->result = expr_pack(L, @2, 2, V2($2, $4)); YYACCEPT; }
+| START_FOR expr opt_comma expr opt_comma expr ')'
     { L->result = expr_pack(L, @2, 3, (value[]){$2, $4, $6}); YYACCEPT; }
 | START_INDEX expr ']'        { L->result = $2; YYACCEPT; }
-| START_RANGE '(' expr ',' expr ')'
+| START_RANGE '(' expr opt_comma expr ')'
     { L->result = expr_pack(L, @3, 2, V2($3, $5)); YYACCEPT; }
 | START_DEFAULT '{' default_items '}'  { YYACCEPT; }
 ;
@@ -1795,20 +1795,20 @@ expr:
 | num_fn '(' args ')'         { $$ = expr_call(L, $1, @1, $3); }
 | FUNCTION_ID '(' args ')'    { $$ = fnp_call(L, $1, $3, @1); }
 | SPLINE_ID '(' full ')'      { $$ = expr_spline_at(L, $1, $3, 0, @3); }
-| SPLINE_ID '(' full ',' spline_kind ')'
+| SPLINE_ID '(' full opt_comma spline_kind ')'
     { $$ = expr_spline_at(L, $1, $3, (int)$5, @3); }
 | K_DEFINED '(' defined_arg ')'  { $$ = value_float($3); }
 | K_DIMENSIONS '(' ARRAY_ID ')'  { $$ = value_float($3.u.arr->ndims); }
-| K_DIMENSION_SIZE '(' ARRAY_ID ',' expr ')'
+| K_DIMENSION_SIZE '(' ARRAY_ID opt_comma expr ')'
     { $$ = eval_dimension_size(L, $3, $5, @5); }
-| K_INSIDE '(' OBJECT_ID ',' expr ')'   { $$ = eval_inside(L, $3, $5, @5); }
+| K_INSIDE '(' OBJECT_ID opt_comma expr ')'   { $$ = eval_inside(L, $3, $5, @5); }
 | K_MIN_EXTENT '(' OBJECT_ID ')'        { $$ = eval_extent(L, $3, false, @3); }
 | K_MAX_EXTENT '(' OBJECT_ID ')'        { $$ = eval_extent(L, $3, true, @3); }
-| K_TRACE '(' OBJECT_ID ',' expr ',' expr ')'
+| K_TRACE '(' OBJECT_ID opt_comma expr opt_comma expr ')'
     { $$ = eval_trace(L, $3, $5, $7, NULL, @1); }
-| K_TRACE '(' OBJECT_ID ',' expr ',' expr ',' IDENT ')'
+| K_TRACE '(' OBJECT_ID opt_comma expr opt_comma expr opt_comma IDENT ')'
     { $$ = eval_trace(L, $3, $5, $7, &$9, @1); }
-| K_TRACE '(' OBJECT_ID ',' expr ',' expr ',' NUM_ID ')'
+| K_TRACE '(' OBJECT_ID opt_comma expr opt_comma expr opt_comma NUM_ID ')'
     { sym_id s = L->last_ident; $$ = eval_trace(L, $3, $5, $7, &s, @1); }
 | expr '+' expr               { $$ = expr_binary(L, '+', $1, $3, @2); }
 | expr '-' expr               { $$ = expr_binary(L, '-', $1, $3, @2); }
@@ -1912,14 +1912,21 @@ args:
 | arg_list
 ;
 
+/* POV-Ray reads the comma between two arguments of a built-in function
+ * as optional (pow(2 3), vdot(A B)); an operator after an argument goes
+ * on with it (pow(2 -3) is pow(-1)), as there */
 arg_list:
   arg                         { $$ = ast_list_one($1); }
 | arg_list ',' arg            { $$ = ast_list_add($1, $3); }
+| arg_list arg %prec OPT_COMMA
+    { $2->flags |= AST_NO_COMMA; $$ = ast_list_add($1, $2); }
 ;
 
+/* (a '<' after an argument compares, as in POV-Ray, rather than open a
+ * vector as the next argument: %prec OPT_COMMA) */
 arg:
-  full                        { $$ = ast_new(L, AST_VALUE, @1, 1, V1($1), L1(@1)); }
-| string                      { $$ = ast_new(L, AST_VALUE, @1, 1, V1($1), L1(@1)); }
+  full %prec OPT_COMMA        { $$ = ast_new(L, AST_VALUE, @1, 1, V1($1), L1(@1)); }
+| string %prec OPT_COMMA      { $$ = ast_new(L, AST_VALUE, @1, 1, V1($1), L1(@1)); }
 ;
 
 /* ---- User functions (reference 3.3.1.8) ----------------------------- */

@@ -21,6 +21,7 @@ ast *ast_block(lang *L, int kind, srcloc loc, int n, const value *v,
   ast *a = arena_alloc(&L->ast_mem, sizeof *a + nv + nl);
   a->kind = (uint16_t)kind;
   a->n = (uint16_t)n;
+  a->flags = 0;
   a->loc = loc;
   a->v = NULL;
   a->vloc = NULL;

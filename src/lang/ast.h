@@ -19,8 +19,9 @@
 
 typedef struct ast ast;
 struct ast {
-  uint16_t kind; /* keyword token, or one of the AST_ kinds below */
-  uint16_t n;    /* number of arguments */
+  uint16_t kind;  /* keyword token, or one of the AST_ kinds below */
+  uint16_t n;     /* number of arguments */
+  uint16_t flags; /* AST_NO_COMMA */
   srcloc loc;
   value *v;
   srcloc *vloc; /* where each argument starts */
@@ -38,6 +39,9 @@ enum {
      eval_kid */
   AST_EVALUATED = 5,
 };
+
+/* An argument of a function call given with no ',' before it. */
+#define AST_NO_COMMA 1u
 
 typedef struct ast_list {
   ast *head, *tail;

@@ -871,6 +871,14 @@ value expr_call(lang *L, int fn, srcloc at, ast_list args) {
     }
     argv[argc++] = a;
   }
+  /* POV-Ray reads min and max's arguments only with commas between */
+  if (fn == K_MIN || fn == K_MAX)
+    for (int i = 1; i < argc; i++)
+      if (argv[i]->flags & AST_NO_COMMA) {
+        diag_error(argv[i]->loc, "%s needs a ',' between its arguments",
+                   fn == K_MIN ? "min" : "max");
+        return value_float(0);
+      }
   const builtin *b = find_builtin(fn);
   bool is_string_fn = fn == K_CONCAT || fn == K_STR || fn == K_CHR ||
                       fn == K_SUBSTR || fn == K_STRUPR || fn == K_STRLWR ||

@@ -403,7 +403,7 @@ static void do_for(lang *L, srcloc at) {
   srcloc nat;
   if (!expect_raw(L, '(', "'(' after #for")) return;
   if (!expect_ident(L, "#for", &s, &nat)) return;
-  if (!expect_raw(L, ',', "',' after the loop variable")) return;
+  if (raw_peek(L, 0) == ',') top(L)->pos++; /* optional, as in POV-Ray */
   value r;
   if (!nested_value(L, START_FOR, &r, NULL)) return;
   double start = r.u.v[0], end = r.u.v[1], step = r.dim > 2 ? r.u.v[2] : 1;
@@ -1341,9 +1341,12 @@ static void begin_function(lang *L, srcloc at) {
     }
     if (!bind_param(L, c, k, pat, c->n_params)) return;
     c->n_params++;
-    int sep = raw_next(L, &pat);
+    int sep = raw_peek(L, 0);
+    if (sep == ')' || sep == ',') top(L)->pos++;
     if (sep == ')') break;
-    if (sep != ',') {
+    /* the comma is optional, as in POV-Ray: function(x y) { } */
+    if (sep != ',' && sep != IDENT && keyword_param_slot(sep) < 0) {
+      raw_next(L, &pat);
       diag_error(pat, "expected ',' or ')' in the function's parameters");
       L->aborted = true;
       return;
