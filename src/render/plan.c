@@ -2,6 +2,7 @@
 
 #include <string.h>
 
+#include "shapes/shape.h"
 #include "texture/pigment.h"
 #include "texture/surface.h"
 
@@ -39,12 +40,19 @@ static void layer_needs(void *data, const texture *t) {
   if (t->normal) n->normal = true;
 }
 
+static void own_texture_needs(void *data, const texture *t) {
+  texture_each_layer(t, layer_needs, data);
+}
+
 static void count_surface(census *c, const object *o) {
   c->objects++;
   if (!(o->flags & OBJ_NO_SHADOW)) c->casters++;
   surface_needs n = {false, false, false, false};
   texture_each_layer(o->tex, layer_needs, &n);
   if (o->more) texture_each_layer(o->more->interior_tex, layer_needs, &n);
+  /* the textures of the shape's parts: a mesh's triangles */
+  const shape_extras *x = shape_extras_of(o->ops->kind);
+  if (x && x->each_texture) x->each_texture(o, own_texture_needs, &n);
   c->reflecting += n.refl;
   c->transmitting += n.trans;
   c->irid += n.irid;

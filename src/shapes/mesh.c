@@ -245,6 +245,13 @@ static void mesh_move_textures(arena *a, object *o, const xform *t) {
   if (moved) m->tex = moved; /* the old list may be another copy's */
 }
 
+static void mesh_each_texture(const object *o,
+                              void (*fn)(void *data, const texture *t),
+                              void *data) {
+  const mesh *m = o->shape;
+  for (uint32_t i = 0; i < m->d->n_tex; i++) fn(data, m->tex[i]);
+}
+
 static bool mesh_bounds(const object *o, bbox *b) {
   *b = ((const mesh *)o->shape)->d->box;
   return true;
@@ -289,6 +296,7 @@ static bool mesh_uv(const object *o, vec3 p, const hit *h, double *u,
 
 const shape_extras mesh_extras = {.textures = mesh_textures,
                                   .move_textures = mesh_move_textures,
+                                  .each_texture = mesh_each_texture,
                                   .uv = mesh_uv};
 
 void mesh_set_hierarchy(object *o, bool on) {

@@ -112,6 +112,10 @@ typedef struct shape_extras {
   /* Moves the shape's own textures by t, applied after the object's
    * transform so far (object_transform calls it); NULL: none. */
   void (*move_textures)(arena *a, object *o, const xform *t);
+  /* Calls fn with each of the shape's own textures (a mesh's triangles'),
+   * for what the scene calls for (render/plan.c); NULL: none. */
+  void (*each_texture)(const object *o,
+                       void (*fn)(void *data, const texture *t), void *data);
   /* The surface's uv coordinates at a hit p (object space), for
    * uv_mapping; false where there are none.  NULL: the shape has no uv
    * (textures using uv_mapping then see the point (0, 0, 0)). */
