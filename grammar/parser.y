@@ -1550,10 +1550,10 @@ finish_item:
 | K_EMISSION colour           { $$ = ast_new(L, K_EMISSION, @1, 1, V1($2), L1(@2)); }
 | K_DIFFUSE expr              { $$ = ast_new(L, K_DIFFUSE, @1, 1, V1($2), L1(@2)); }
 /* front, back */
-| K_DIFFUSE expr ',' expr     { $$ = ast_new(L, K_DIFFUSE, @1, 2, V2($2, $4), L2(@2, @4)); }
+| K_DIFFUSE expr opt_comma expr { $$ = ast_new(L, K_DIFFUSE, @1, 2, V2($2, $4), L2(@2, @4)); }
 /* albedo: scaled so that 1 sends back all the light that comes in */
 | K_DIFFUSE K_ALBEDO expr     { $$ = ast_new(L, K_ALBEDO, @1, 1, V1($3), L1(@3)); }
-| K_DIFFUSE K_ALBEDO expr ',' expr
+| K_DIFFUSE K_ALBEDO expr opt_comma expr
     { $$ = ast_new(L, K_ALBEDO, @1, 2, V2($3, $5), L2(@3, @5)); }
 /* phong albedo V, specular albedo V: a second value marks albedo */
 | K_PHONG K_ALBEDO expr       { $$ = ast_new(L, K_PHONG, @1, 2, V2($3, value_float(1)), L2(@3, @2)); }
