@@ -642,7 +642,15 @@ static bool array_index(lang *L, const varray *a, sym_id name, srcloc at,
 static void skip_optional_semicolon(lang *L, const value *v, int frames) {
   if (value_is_numeric(v)) return;
   while (L->src.n_frames > frames && top(L)->pos >= top(L)->end) pop_frame(L);
-  if (raw_peek(L, 0) == ';') top(L)->pos++;
+  /* a declaration that ends a macro's body: its ';' may follow the call
+     (POV-Lab writes M(Name); for a macro that declares Name), as the
+     token stream goes on there; the macro's frame is left as it ends */
+  int i = L->src.n_frames - 1;
+  while (i > 0 && L->src.frames[i].kind == FRAME_MACRO &&
+         L->src.frames[i].pos >= L->src.frames[i].end)
+    i--;
+  frame *f = &L->src.frames[i];
+  if (f->pos < f->end && tok_kind(f->file->kind[f->pos]) == ';') f->pos++;
 }
 
 /* #declare T = texture {...} texture {...}: each further texture is a
