@@ -796,6 +796,8 @@ static void do_message(lang *L, int kind, srcloc at) {
   const char *text = v.u.str->s;
   switch (kind) {
   case D_DEBUG:
+  case D_RENDER:     /* POV-Ray's render and statistics streams: on the */
+  case D_STATISTICS: /* console like the debug stream, and so here */
     /* after an error, values may be stand-ins: printing them would mislead */
     if (diag_error_count() == 0)
       fputs(text, L->opt->debug_out ? L->opt->debug_out : stderr);
@@ -1433,6 +1435,8 @@ static void directive(lang *L, int kind, srcloc at) {
   case D_READ: do_read(L, at); return;
   case D_WRITE: do_write(L, at); return;
   case D_DEBUG:
+  case D_RENDER:
+  case D_STATISTICS:
   case D_WARNING:
   case D_ERROR: do_message(L, kind, at); return;
   }
