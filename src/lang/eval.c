@@ -1961,10 +1961,21 @@ void eval_statement(lang *L, ast *node) {
   switch (node->kind) {
   case K_CAMERA: L->scene->cam = *eval_camera(L, node); break;
   case K_GLOBAL_SETTINGS: eval_global_settings(L, node); break;
-  case K_BACKGROUND:
-    L->scene->background =
-        expr_get_colour(L, &node->v[0], node->vloc[0], "the background");
+  case K_BACKGROUND: {
+    rgbft c = expr_get_colour(L, &node->v[0], node->vloc[0], "the background");
+    /* From #version 3.7 (in effect at the background), POV-Ray's
+     * background lets through as much as its transmit says, and what is
+     * behind it is black (an image without alpha): the colour times
+     * 1 - transmit, for every ray that meets nothing.  Its filter does
+     * nothing.  Without a #version, or an older one, transmit does
+     * nothing either. */
+    if (L->version_set && L->version >= 3.7) {
+      c.r *= 1 - c.t, c.g *= 1 - c.t, c.b *= 1 - c.t;
+      c.t = 0;
+    }
+    L->scene->background = c;
     break;
+  }
   case K_FOG: eval_fog(L, node); break;
   case K_SKY_SPHERE: eval_sky_sphere(L, node); break;
   default: {
