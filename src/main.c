@@ -152,6 +152,51 @@ static int render_and_write(const options *o, scene *s, const char *out,
   return status;
 }
 
+/* One frame: the scene read with the animation values in lo, and unless
+ * only parsing, rendered and written to out. */
+static int run_frame(const options *o, const lang_options *lo,
+                     const char *input, const char *out) {
+  char err[1024];
+  if (!o->parse_only && o->file_output &&
+      !png_check_writable(out, err, sizeof err)) {
+    diag_plain(DIAG_ERROR, "%s", err);
+    return EXIT_SCENE;
+  }
+  int status = 0;
+  scene s;
+  scene_init(&s);
+  double t0 = render_clock();
+  bool ok = lang_parse_file(&s, input, lo);
+  double parse_time = render_clock() - t0;
+  if (!ok) {
+    int n = diag_error_count();
+    if (n > 0)
+      fprintf(stderr, "scry: %d error%s; no image written\n", n,
+              n == 1 ? "" : "s");
+    status = EXIT_SCENE;
+  } else if (!o->parse_only) {
+    status = render_and_write(o, &s, out, parse_time);
+  } else if (o->stats) {
+    fprintf(stderr, "Parse time   %10.3f s\n", parse_time);
+  }
+  scene_free(&s);
+  return status;
+}
+
+/* The file of frame n of an animation whose last frame is `last`: out
+ * with n before its extension, padded to as many digits as `last` has
+ * (POV-Ray's names: scene01.png ... scene10.png). */
+static char *frame_path(const char *out, int n, int last) {
+  int digits = snprintf(NULL, 0, "%d", last);
+  const char *slash = strrchr(out, '/');
+  const char *dot = strrchr(slash ? slash : out, '.');
+  size_t stem = dot ? (size_t)(dot - out) : strlen(out);
+  const char *ext = dot ? dot : "";
+  char *p = xmalloc(stem + (size_t)digits + strlen(ext) + 16);
+  sprintf(p, "%.*s%0*d%s", (int)stem, out, digits, n, ext);
+  return p;
+}
+
 int main(int argc, char **argv) {
   mem_setup();
   options o;
@@ -180,13 +225,6 @@ int main(int argc, char **argv) {
   char *out = output_path(&o);
   if (o.quiet) diag_set_quiet_warnings(true);
   int status = 0;
-  char err[1024];
-  if (!o.parse_only && o.file_output &&
-      !png_check_writable(out, err, sizeof err)) {
-    diag_plain(DIAG_ERROR, "%s", err);
-    status = EXIT_SCENE;
-    goto done;
-  }
   lang_options lo;
   memset(&lo, 0, sizeof lo);
   lo.include_paths = (const char **)o.lib_paths;
@@ -203,25 +241,36 @@ int main(int argc, char **argv) {
   lo.image_height = o.height;
   lo.dump_ast = o.dump_ast;
   lo.dump_out = stdout;
-  scene s;
-  scene_init(&s);
-  double t0 = render_clock();
-  bool ok = lang_parse_file(&s, input, &lo);
-  double parse_time = render_clock() - t0;
-  if (!ok) {
-    int n = diag_error_count();
-    if (n > 0)
-      fprintf(stderr, "scry: %d error%s; no image written\n", n,
-              n == 1 ? "" : "s");
-    status = EXIT_SCENE;
-  } else if (!o.parse_only) {
-    status = render_and_write(&o, &s, out, parse_time);
-  } else if (o.stats) {
-    fprintf(stderr, "Parse time   %10.3f s\n", parse_time);
+  if (o.final_frame <= o.initial_frame) {
+    /* one frame: clock is +K's, and clock_on says whether it was given */
+    lo.clock_on = o.clock_set;
+    lo.clock = o.clock_set ? o.clock : 0;
+    status = run_frame(&o, &lo, input, out);
+  } else {
+    /* an animation, as POV-Ray numbers it: the clock from initial_clock
+       at the first frame to final_clock at the last (cyclic: one step
+       short of it), each frame read again and written to its own file */
+    int span = o.final_frame - o.initial_frame + (o.cyclic ? 1 : 0);
+    lo.clock_on = true;
+    lo.initial_frame = o.initial_frame;
+    lo.final_frame = o.final_frame + (o.cyclic ? 1 : 0); /* as POV-Ray */
+    lo.initial_clock = o.initial_clock, lo.final_clock = o.final_clock;
+    lo.clock_delta = (o.final_clock - o.initial_clock) / span;
+    int first =
+        o.subset_start > o.initial_frame ? o.subset_start : o.initial_frame;
+    int last = o.subset_end && o.subset_end < o.final_frame ? o.subset_end
+                                                            : o.final_frame;
+    for (int f = first; f <= last && status == 0; f++) {
+      lo.frame_number = f;
+      lo.clock = o.initial_clock + (o.final_clock - o.initial_clock) *
+                                       (double)(f - o.initial_frame) / span;
+      char *path = frame_path(out, f, o.final_frame);
+      status = run_frame(&o, &lo, input, path);
+      free(path);
+      srcfile_free_all(); /* a frame may write files the next one reads */
+    }
   }
-  scene_free(&s);
   srcfile_free_all();
-done:
   free(input);
   free(out);
   options_free(&o);

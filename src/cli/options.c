@@ -35,6 +35,8 @@ void options_init(options *o) {
   o->jitter_amount = 1.0;
   o->aa_gamma = AA_DEFAULT_GAMMA;
   o->file_output = true;
+  o->initial_frame = o->final_frame = 1;
+  o->final_clock = 1;
 }
 
 void options_free(options *o) {
@@ -113,6 +115,18 @@ static bool parse_double(const origin *at, const char *what, const char *s,
   if (*s == '\0' || *end != '\0' || errno)
     return bad(at, "%s needs a number, not '%s'", what, s);
   *out = v;
+  return true;
+}
+
+/* A frame number: a whole number (0 or more). */
+static bool parse_frame(const origin *at, const char *what, const char *s,
+                        int *out) {
+  char *end;
+  errno = 0;
+  long v = strtol(s, &end, 10);
+  if (*s == '\0' || *end != '\0' || errno || v < 0 || v > 100000000)
+    return bad(at, "%s needs a frame number (0 or more), not '%s'", what, s);
+  *out = (int)v;
   return true;
 }
 
@@ -288,6 +302,25 @@ static bool parse_switch(options *o, const char *arg, const origin *at) {
     warn(at, "+MV is ignored: use #version in the scene%s%s", "", "");
     return true;
   }
+  if (c0 == 'K') {
+    char c2 = c1 ? (char)toupper((unsigned char)s[2]) : 0;
+    const char *v3 = c1 && s[2] ? s + 3 : v2;
+    if (c1 == 'F' && c2 == 'I')
+      return parse_frame(at, "+KFI", v3, &o->initial_frame);
+    if (c1 == 'F' && c2 == 'F')
+      return parse_frame(at, "+KFF", v3, &o->final_frame);
+    if (c1 == 'I') return parse_double(at, "+KI", v2, &o->initial_clock);
+    if (c1 == 'F') return parse_double(at, "+KF", v2, &o->final_clock);
+    if (c1 == 'C') {
+      o->cyclic = on;
+      return true;
+    }
+    o->clock_set = true;
+    return parse_double(at, "+K", v1, &o->clock);
+  }
+  if (c0 == 'S' && c1 == 'F')
+    return parse_frame(at, "+SF", v2, &o->subset_start);
+  if (c0 == 'E' && c1 == 'F') return parse_frame(at, "+EF", v2, &o->subset_end);
   if (c0 == 'U' && c1 == 'A') {
     if (on) warn(at, "alpha output (+UA) is not supported%s%s", "", "");
     return true;
@@ -316,7 +349,6 @@ static bool parse_switch(options *o, const char *arg, const origin *at) {
   case 'X':
   case 'Q':
   case 'G':
-  case 'K':
   case 'B':
   case 'C':
   case 'E':
@@ -347,6 +379,14 @@ typedef enum ini_key {
   INI_FILE_TYPE,
   INI_TO_FILE,
   INI_VERBOSE,
+  INI_CLOCK,
+  INI_INITIAL_FRAME,
+  INI_FINAL_FRAME,
+  INI_INITIAL_CLOCK,
+  INI_FINAL_CLOCK,
+  INI_CYCLIC,
+  INI_SUBSET_START,
+  INI_SUBSET_END,
   INI_THREADS,
   INI_DECLARE,
   INI_IGNORED,
@@ -371,6 +411,14 @@ static const struct {
     {"Output_File_Type", INI_FILE_TYPE},
     {"Output_to_File", INI_TO_FILE},
     {"Verbose", INI_VERBOSE},
+    {"Clock", INI_CLOCK},
+    {"Initial_Frame", INI_INITIAL_FRAME},
+    {"Final_Frame", INI_FINAL_FRAME},
+    {"Initial_Clock", INI_INITIAL_CLOCK},
+    {"Final_Clock", INI_FINAL_CLOCK},
+    {"Cyclic_Animation", INI_CYCLIC},
+    {"Subset_Start_Frame", INI_SUBSET_START},
+    {"Subset_End_Frame", INI_SUBSET_END},
     {"Work_Threads", INI_THREADS},
     {"Declare", INI_DECLARE},
     /* accepted, with no effect on a file render */
@@ -433,6 +481,22 @@ static bool ini_option(options *o, const char *key, char *value,
     case INI_FILE_TYPE: return set_file_type(o, at, value, o->file_output);
     case INI_TO_FILE: o->file_output = parse_bool(value); return true;
     case INI_VERBOSE: o->stats = parse_bool(value); return true;
+    case INI_CLOCK:
+      o->clock_set = true;
+      return parse_double(at, "Clock", value, &o->clock);
+    case INI_INITIAL_FRAME:
+      return parse_frame(at, "Initial_Frame", value, &o->initial_frame);
+    case INI_FINAL_FRAME:
+      return parse_frame(at, "Final_Frame", value, &o->final_frame);
+    case INI_INITIAL_CLOCK:
+      return parse_double(at, "Initial_Clock", value, &o->initial_clock);
+    case INI_FINAL_CLOCK:
+      return parse_double(at, "Final_Clock", value, &o->final_clock);
+    case INI_CYCLIC: o->cyclic = parse_bool(value); return true;
+    case INI_SUBSET_START:
+      return parse_frame(at, "Subset_Start_Frame", value, &o->subset_start);
+    case INI_SUBSET_END:
+      return parse_frame(at, "Subset_End_Frame", value, &o->subset_end);
     case INI_THREADS:
       return parse_int(at, "Work_Threads", value, 1, &o->threads);
     case INI_DECLARE: return add_declare(o, at, value);
@@ -671,6 +735,15 @@ void options_usage(FILE *out) {
       "                  (Antialias_Gamma)\n"
       "  +L<path>        add an include folder (Library_Path); repeatable\n"
       "  +WT<n>          worker threads (Work_Threads); default one per core\n"
+      "  +K<c>           the clock of one frame (Clock); clock_on is 1\n"
+      "  +KFI<n> +KFF<n> an animation's first and last frames (Initial_Frame,\n"
+      "                  Final_Frame), written as NAME01.png...; +KI<c> "
+      "+KF<c>\n"
+      "                  its clock at them (Initial_Clock, Final_Clock, "
+      "default\n"
+      "                  0 and 1), +KC cyclic (Cyclic_Animation), +SF<n> "
+      "+EF<n>\n"
+      "                  a subset of the frames (Subset_Start/End_Frame)\n"
       "  +V -V           print statistics (Verbose)\n"
       "  +D -D +FN       accepted: no display; PNG output\n"
       "  Declare=N=V     declare the float N with value V\n"

@@ -15,6 +15,14 @@ typedef struct options {
   char *output;
   int width, height;
   int threads;
+  /* animation, POV-Ray's +K switches: the clock of one frame (+K, Clock),
+   * or the frames of an animation (+KFI +KFF, Initial_Frame
+   * Final_Frame) with the clock going from +KI to +KF (Initial_Clock
+   * Final_Clock), +KC cyclic, +SF +EF a subset of the frames (0: all) */
+  bool clock_set;
+  double clock, initial_clock, final_clock;
+  int initial_frame, final_frame, subset_start, subset_end;
+  bool cyclic;
   /* anti-aliasing as POV-Ray 3.7 reads it: +A[t] Antialias
    * Antialias_Threshold (0..1), +AM Sampling_Method (1 or 2), +R
    * Antialias_Depth (1..9), +J[amount] Jitter Jitter_Amount (0..1], +AG

@@ -287,16 +287,14 @@ value expr_constant(lang *L, int keyword, srcloc at) {
   case K_U: return value_vector(2, U);
   case K_V: return value_vector(2, V);
   case K_VERSION: return value_float(L->version);
-  case K_CLOCK:
-  case K_CLOCK_ON:
-  case K_INITIAL_CLOCK:
-  case K_FINAL_CLOCK:
-  case K_INITIAL_FRAME:
-  case K_FINAL_FRAME:
-  case K_FRAME_NUMBER:
-  case K_CLOCK_DELTA:
-    /* no animation: frame 0 of one, clock 0, no step */
-    return value_float(0);
+  case K_CLOCK: return value_float(L->opt->clock);
+  case K_CLOCK_ON: return value_float(L->opt->clock_on);
+  case K_INITIAL_CLOCK: return value_float(L->opt->initial_clock);
+  case K_FINAL_CLOCK: return value_float(L->opt->final_clock);
+  case K_INITIAL_FRAME: return value_float(L->opt->initial_frame);
+  case K_FINAL_FRAME: return value_float(L->opt->final_frame);
+  case K_FRAME_NUMBER: return value_float(L->opt->frame_number);
+  case K_CLOCK_DELTA: return value_float(L->opt->clock_delta);
   case K_IMAGE_WIDTH: return value_float(L->opt->image_width);
   case K_IMAGE_HEIGHT: return value_float(L->opt->image_height);
   case K_NOW: {

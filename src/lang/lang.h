@@ -31,6 +31,11 @@ typedef struct lang_options {
   long loop_limit; /* iterations of one #while or #for */
   long call_limit; /* macro calls in the whole parse; 0 for the default */
   int image_width, image_height;
+  /* the animation values the scene reads (clock, clock_on, frame_number,
+     initial_clock...); all 0 for one frame with no clock given */
+  bool clock_on;
+  double clock, clock_delta, initial_clock, final_clock;
+  int frame_number, initial_frame, final_frame;
   bool dump_ast;
   FILE *dump_out;
   /* no #include and no #fopen at all (fuzzing) */
