@@ -115,9 +115,10 @@ void *xmalloc(size_t n) {
 void *xmalloc_lines(size_t n) {
   bool big = n >= MEM_HUGE_MIN && n <= SIZE_MAX / 2;
   size_t align = big ? HUGE_PAGE : 64;
-  void *p = aligned_alloc(align, (n + align - 1) / align * align);
+  size_t size = n ? (n + align - 1) / align * align : align;
+  void *p = aligned_alloc(align, size);
   if (!p) out_of_memory(n);
-  if (big) mem_advise_huge(p, (n + align - 1) / align * align);
+  if (big) mem_advise_huge(p, size);
   return p;
 }
 
