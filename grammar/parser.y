@@ -278,7 +278,7 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
 %token K_MAX_TRACE_LEVEL "max_trace_level" K_MAXIMUM_REUSE "maximum_reuse"
 %token K_MEDIA "media" K_MEDIA_ATTENUATION "media_attenuation"
 %token K_MEDIA_INTERACTION "media_interaction" K_MERGE "merge" K_MESH "mesh"
-%token K_MESH2 "mesh2" K_METALLIC "metallic" K_METHOD "method"
+%token K_MESH_CAMERA "mesh_camera" K_MESH2 "mesh2" K_METALLIC "metallic" K_METHOD "method"
 %token K_METRIC "metric" K_MIN "min" K_MIN_EXTENT "min_extent"
 %token K_MINIMUM_REUSE "minimum_reuse" K_MM_PER_UNIT "mm_per_unit" K_MOD "mod"
 %token K_MORTAR "mortar" K_NATURAL_SPLINE "natural_spline"
@@ -2288,6 +2288,19 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct lang *L) {
   if (is_unbuilt_keyword(bad)) {
     diag_error(*at, "scry does not support %s yet (it is part of POV-Ray "
                "3.7's scene language)", symbol_text(bad));
+    return 0;
+  }
+  /* words scry reads elsewhere, in a block where POV-Ray gives them a
+     meaning scry does not build */
+  int block = L->n_open_braces ? L->open_brace_kw[L->n_open_braces - 1] : 0;
+  const char *part = NULL;
+  if (bad == YYTRANSLATE(K_NORMAL) && block == K_CAMERA)
+    part = "a camera's normal";
+  else if (bad == YYTRANSLATE(K_OBJECT) && block == K_TEXTURE)
+    part = "the object pattern in a texture";
+  if (part) {
+    diag_error(*at, "scry does not support %s yet (it is part of POV-Ray "
+               "3.7's scene language)", part);
     return 0;
   }
   char msg[640];
