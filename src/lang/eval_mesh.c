@@ -163,8 +163,6 @@ void eval_mesh_inside(lang *L, value v, srcloc at) {
   m->b->inside = expr_get_vec3(L, &v, at, "inside_vector");
 }
 
-/* A mesh normal as POV-Ray takes it: the zero vector becomes <1, 0, 0>
- * (with a warning, once per mesh), then it is made of unit length. */
 static bool zero_normal(vec3 n) {
   return fabs(n.x) < MESH_EPSILON && fabs(n.y) < MESH_EPSILON &&
          fabs(n.z) < MESH_EPSILON;
@@ -177,6 +175,8 @@ static vec3 normal_value(vec3 n) {
   return v3_norm(n);
 }
 
+/* A mesh normal as POV-Ray takes it: the zero vector becomes <1, 0, 0>
+ * (with a warning, once per mesh), then it is made of unit length. */
 static vec3 mesh_normal(mesh_parse *m, vec3 n, srcloc at) {
   if (zero_normal(n)) {
     if (!m->zero_normal_warned)
@@ -447,10 +447,17 @@ static const index_kind VERTEX_INDEX = {"vertex", "vertices"},
 
 /* An index of a face, normal or uv list, truncated as POV-Ray does;
  * reported when not in [0, limit). */
+/* An index as given, truncated as POV-Ray does (in *i); whether it is
+ * in [0, limit). */
+static bool index_in(double c, uint32_t limit, long *i) {
+  *i = value_to_long(c);
+  return *i >= 0 && (unsigned long)*i < limit;
+}
+
 static uint32_t list_index(mesh_parse *m, double c, uint32_t limit,
                            const index_kind *what, srcloc at) {
-  long i = value_to_long(c);
-  if (i >= 0 && (unsigned long)i < limit) return (uint32_t)i;
+  long i;
+  if (index_in(c, limit, &i)) return (uint32_t)i;
   if (!m->failed)
     diag_error(at,
                "%s index %ld is out of range: this mesh2 has %u %s (0 "
@@ -609,9 +616,9 @@ static uint32_t run_items(const vector_run *r, uint32_t from, uint32_t to) {
       break;
     default:
       for (int k = 0; k < 3; k++) {
-        long v = value_to_long(c[k]);
-        bool in = v >= 0 && (unsigned long)v < r->limit;
-        if (!in && !r->quiet_indices) return i;
+        long v;
+        bool in = index_in(c[k], r->limit, &v);
+        if (!in && !r->quiet_indices) return i; /* list_index reports it */
         idx[slot][k] = in ? (uint32_t)v : 0;
       }
     }
