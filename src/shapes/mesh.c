@@ -403,11 +403,18 @@ void mesh_build_free(mesh_build *b) {
   free(b);
 }
 
-/* Makes room for one more item in an array of items of size bytes. */
-static void *grow(void *p, uint32_t *cap, uint32_t n, size_t size) {
-  if (n < *cap) return p;
-  *cap = *cap ? *cap * 2 : 256;
+/* Room for k more items past the first n in an array of items of size
+ * bytes, doubling its capacity as needed. */
+static void *room(void *p, uint32_t *cap, uint32_t n, uint32_t k, size_t size) {
+  if ((uint64_t)n + k <= *cap) return p;
+  uint64_t want = (uint64_t)n + k, c = *cap ? *cap : 256;
+  while (c < want) c *= 2;
+  *cap = c < UINT32_MAX ? (uint32_t)c : UINT32_MAX;
   return xrealloc(p, (size_t)*cap * size);
+}
+
+static void *grow(void *p, uint32_t *cap, uint32_t n, size_t size) {
+  return room(p, cap, n, 1, size);
 }
 
 static void *reserve(void *p, uint32_t *cap, uint32_t n, size_t size) {
@@ -421,15 +428,6 @@ void mesh_build_reserve(mesh_build *b, uint32_t vertices, uint32_t normals,
   if (normals) b->n = reserve(b->n, &b->cap_n, normals, sizeof *b->n);
   if (uvs) b->uv = reserve(b->uv, &b->cap_uv, uvs, sizeof *b->uv);
   if (faces) b->f = reserve(b->f, &b->cap_f, faces, sizeof *b->f);
-}
-
-/* Room for k more items past the first n. */
-static void *room(void *p, uint32_t *cap, uint32_t n, uint32_t k, size_t size) {
-  if ((uint64_t)n + k <= *cap) return p;
-  uint64_t want = (uint64_t)n + k, c = *cap ? *cap : 256;
-  while (c < want) c *= 2;
-  *cap = c < UINT32_MAX ? (uint32_t)c : UINT32_MAX;
-  return xrealloc(p, (size_t)*cap * size);
 }
 
 void mesh_build_room(mesh_build *b, uint32_t vertices, uint32_t normals,
