@@ -2285,19 +2285,17 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct lang *L) {
                "need numbers)", symbol_text(bad));
     return 0;
   }
-  if (is_unbuilt_keyword(bad)) {
-    diag_error(*at, "scry does not support %s yet (it is part of POV-Ray "
-               "3.7's scene language)", symbol_text(bad));
-    return 0;
-  }
-  /* words scry reads elsewhere, in a block where POV-Ray gives them a
-     meaning scry does not build */
+  /* a keyword no rule reads, or one scry reads elsewhere but not in this
+     block, where POV-Ray gives it a meaning scry does not build */
+  static const struct { int word, block; const char *what; } unbuilt[] = {
+    {K_NORMAL, K_CAMERA, "a camera's normal"},
+    {K_OBJECT, K_TEXTURE, "the object pattern in a texture"},
+  };
+  const char *part = is_unbuilt_keyword(bad) ? symbol_text(bad) : NULL;
   int block = L->n_open_braces ? L->open_brace_kw[L->n_open_braces - 1] : 0;
-  const char *part = NULL;
-  if (bad == YYTRANSLATE(K_NORMAL) && block == K_CAMERA)
-    part = "a camera's normal";
-  else if (bad == YYTRANSLATE(K_OBJECT) && block == K_TEXTURE)
-    part = "the object pattern in a texture";
+  for (size_t i = 0; !part && i < sizeof unbuilt / sizeof *unbuilt; i++)
+    if (bad == YYTRANSLATE(unbuilt[i].word) && block == unbuilt[i].block)
+      part = unbuilt[i].what;
   if (part) {
     diag_error(*at, "scry does not support %s yet (it is part of POV-Ray "
                "3.7's scene language)", part);
