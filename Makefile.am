@@ -44,7 +44,8 @@ libscry_a_SOURCES = \
 	src/lang/lex.c src/lang/lex.h src/lang/symtab.c src/lang/symtab.h \
 	src/lang/value.c src/lang/value.h src/lang/ast.c src/lang/ast.h \
 	src/lang/expr.c src/lang/expr.h src/lang/source.c src/lang/source.h \
-	src/lang/xcache.c src/lang/xcache.h src/lang/vspline.c src/lang/vspline.h \
+	src/lang/xcache.c src/lang/xcache.h src/lang/stcache.c src/lang/stcache.h \
+	src/lang/vspline.c src/lang/vspline.h \
 	src/lang/eval.c src/lang/eval.h src/lang/lang.c src/lang/lang.h \
 	src/lang/eval_mesh.c src/lang/eval_mesh.h \
 	src/lang/fn.c src/lang/fn.h src/lang/fnparse.c src/lang/fnparse.h \
@@ -168,7 +169,7 @@ tests_unit_test_text_LDADD = $(UNIT_LDADD)
 # POV-Ray's render in tests/ref/) are run by one TAP script per folder,
 # which reports every case on its own line; a new case is a new file.
 TESTS = $(UNIT_TESTS) tests/lang.tap tests/scenes.tap tests/cli.tap tests/includes.tap \
-	tests/speckle.tap tests/library.tap
+	tests/speckle.tap tests/library.tap tests/templates.tap
 TEST_EXTENSIONS = .tap
 TAP_LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 TAP_LOG_COMPILER = $(SHELL)
@@ -181,7 +182,7 @@ AM_TESTS_ENVIRONMENT = \
 	SCRY_INCLUDE_DIR=$(abs_top_srcdir)/include-scenes; export SCRY SCRY_COMPARE SCRY_SPECKLE \
 	SCRY_TEST_OUT SCRY_SRCDIR SCRY_INCLUDE_DIR;
 
-EXTRA_DIST += tests/lang.tap tests/scenes.tap tests/cli.tap tests/regen-refs tests/tools/wave-centres.sh tests/lang-vs-povray \
+EXTRA_DIST += tests/lang.tap tests/scenes.tap tests/templates.tap tests/cli.tap tests/regen-refs tests/tools/wave-centres.sh tests/lang-vs-povray \
 	tests/includes.tap tests/includes.expected tests/speckle.tap \
 	tests/library.tap tests/library.missing tests/library-names.awk \
 	tests/library-values.pov tests/library-textures.pov \

@@ -42,6 +42,7 @@
 #include "lang/fn.h"
 #include "lang/value.h"
 struct lang;
+struct stc_tmpl;
 }
 
 %code provides {
@@ -67,6 +68,7 @@ int parser_run(struct lang *L);
 #include "lang/fnparse.h"
 #include "lang/lang.h"
 #include "lang/lex.h"
+#include "lang/stcache.h"
 
 /* A node's location is that of its first token; an empty rule takes the
  * location of the token before it. */
@@ -131,6 +133,7 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
   int tok;
   fn_node *fnode;
   arena_mark mark;
+  const struct stc_tmpl *tmpl;
 }
 
 %token END 0 "end of file"
@@ -159,6 +162,8 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
 %token <val> ARRAY_ID "array identifier"
 /* <1, 2, 3> after a comma, lexed as one token (lexer.l, vector_literal) */
 %token <val> VECTOR_LIT "vector"
+/* an object statement read again, as one token (stcache.h) */
+%token <tmpl> OBJECT_AST "object statement"
 %token UNDEFINED_ELEM "array element that is not defined"
 /* Sent by the token source after the last ']' of an array declaration's
  * sizes when no initializer follows, so that the declaration ends without
@@ -623,11 +628,12 @@ sky_item:
 
 /* A bare object identifier is an object too, as POV-Ray reads it. */
 object:
-  shape
+  shape                       { $$ = $1; stc_learn(L, $1, @1, yychar != YYEMPTY); }
 | csg
-| object_ref
+| object_ref                  { $$ = $1; stc_learn(L, $1, @1, yychar != YYEMPTY); }
 | light
 | OBJECT_ID                   { $$ = ast_block(L, K_OBJECT, @1, 1, V1($1), L1(@1), ast_list_empty()); }
+| OBJECT_AST                  { $$ = stc_instance(L, $1); }
 ;
 
 opt_comma:
@@ -2226,6 +2232,8 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct lang *L) {
   if (L->aborted) return 0;
   L->aborted = true;
   yysymbol_kind_t bad = yypcontext_token(ctx);
+  /* an object statement from a template: as its first keyword */
+  if (bad == YYSYMBOL_OBJECT_AST) bad = YYTRANSLATE(L->last_tok);
   const srcloc *at = yypcontext_location(ctx);
   if (bad == YYSYMBOL_IDENT) {
     eval_undeclared(L, *at);
@@ -2248,6 +2256,13 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct lang *L) {
   }
   yysymbol_kind_t expected[YYNTOKENS];
   int n = yypcontext_expected_tokens(ctx, expected, YYNTOKENS);
+  for (int i = 0; i < n; i++)
+    if (expected[i] == YYSYMBOL_OBJECT_AST) {
+      memmove(&expected[i], &expected[i + 1],
+              (size_t)(n - i - 1) * sizeof *expected);
+      n--;
+      break;
+    }
   bool expr = false, want_paren = false, want_brace = false;
   bool want_string = false, only_compare = n > 0;
   for (int i = 0; i < n; i++) {

@@ -83,8 +83,16 @@ static const char *include_dir(void) {
   return SCRY_SOURCE_INCLUDE_DIR;
 }
 
-static void print_times(double parse, const render_times *rt) {
+/* The parse's own figures. */
+static void print_parse(double parse, const scene *s) {
   fprintf(stderr, "Parse time   %10.3f s\n", parse);
+  if (s->n_templated)
+    fprintf(stderr, "Templates    %10zu object statements read from one\n",
+            s->n_templated);
+}
+
+static void print_times(double parse, const scene *s, const render_times *rt) {
+  print_parse(parse, s);
   fprintf(stderr, "Build time   %10.3f s\n", rt->prepare);
   fprintf(stderr, "Render time  %10.3f s\n", rt->render);
 }
@@ -145,7 +153,7 @@ static int render_and_write(const options *o, scene *s, const char *out,
   }
   image8_free(&img);
   if (o->stats) {
-    print_times(parse_time, &rt);
+    print_times(parse_time, s, &rt);
     plan_print(&rt.plan, stderr);
     stats_print(stderr, &st);
   }
@@ -177,7 +185,7 @@ static int run_frame(const options *o, const lang_options *lo,
   } else if (!o->parse_only) {
     status = render_and_write(o, &s, out, parse_time);
   } else if (o->stats) {
-    fprintf(stderr, "Parse time   %10.3f s\n", parse_time);
+    print_parse(parse_time, &s);
   }
   scene_free(&s);
   return status;
@@ -240,6 +248,7 @@ int main(int argc, char **argv) {
   lo.image_width = o.width;
   lo.image_height = o.height;
   lo.dump_ast = o.dump_ast;
+  lo.no_templates = o.no_templates;
   lo.dump_out = stdout;
   if (o.final_frame <= o.initial_frame) {
     /* one frame: clock is +K's, and clock_on says whether it was given */

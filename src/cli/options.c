@@ -665,6 +665,8 @@ static int long_option(options *o, int argc, char **argv, int i) {
     o->aabb_only = true;
   else if (IS("dump-ast"))
     o->dump_ast = true;
+  else if (IS("no-templates"))
+    o->no_templates = true;
   else if (IS("help"))
     o->help = true;
   else if (IS("version"))
@@ -771,6 +773,9 @@ void options_usage(FILE *out) {
       "  --parse-only           check the scene and exit\n"
       "  --dump-ast             print each statement's tree as it is "
       "evaluated\n"
+      "  --no-templates         read every object statement token by token,\n"
+      "                         also in loops and macros (to check that the\n"
+      "                         templates change nothing)\n"
       "  --max-loop N           iterations allowed to one #while or #for\n"
       "  --max-calls N          macro calls allowed in one scene (default\n"
       "                         20000000)\n"

@@ -46,7 +46,7 @@ typedef struct options {
   int n_declares;
   long loop_limit;
   long call_limit; /* --max-calls */
-  bool quiet, stats, parse_only, dump_ast;
+  bool quiet, stats, parse_only, dump_ast, no_templates;
   bool help, version;
   bool file_output; /* +F / -F */
   /* --accel: 0 the bounding hierarchy, 1 a uniform grid, 2 none */

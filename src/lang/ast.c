@@ -11,14 +11,14 @@ ast *ast_new(lang *L, int kind, srcloc loc, int n, const value *v,
   return ast_block(L, kind, loc, n, v, vloc, ast_list_empty());
 }
 
-ast *ast_block(lang *L, int kind, srcloc loc, int n, const value *v,
-               const srcloc *vloc, ast_list kids) {
-  /* the node, its values and their places in one allocation (values
-     keep their 16-byte alignment: the node is 48 bytes, a value 48) */
+/* A node with its values and their places in one allocation (values
+ * keep their 16-byte alignment: the node is 48 bytes, a value 48). */
+static ast *node_in(arena *mem, int kind, srcloc loc, int n, const value *v,
+                    const srcloc *vloc) {
   _Static_assert(sizeof(ast) % 16 == 0 && sizeof(value) % 16 == 0,
                  "values after the node stay aligned");
   size_t nv = sizeof *v * (size_t)n, nl = sizeof *vloc * (size_t)n;
-  ast *a = arena_alloc(&L->ast_mem, sizeof *a + nv + nl);
+  ast *a = arena_alloc(mem, sizeof *a + nv + nl);
   a->kind = (uint16_t)kind;
   a->n = (uint16_t)n;
   a->flags = 0;
@@ -29,8 +29,21 @@ ast *ast_block(lang *L, int kind, srcloc loc, int n, const value *v,
     a->v = memcpy(a + 1, v, nv);
     a->vloc = memcpy((char *)(a + 1) + nv, vloc, nl);
   }
-  a->kids = kids.head;
+  a->kids = NULL;
   a->next = NULL;
+  return a;
+}
+
+ast *ast_block(lang *L, int kind, srcloc loc, int n, const value *v,
+               const srcloc *vloc, ast_list kids) {
+  ast *a = node_in(&L->ast_mem, kind, loc, n, v, vloc);
+  a->kids = kids.head;
+  return a;
+}
+
+ast *ast_clone_node(arena *mem, const ast *node) {
+  ast *a = node_in(mem, node->kind, node->loc, node->n, node->v, node->vloc);
+  a->flags = node->flags;
   return a;
 }
 

@@ -53,6 +53,10 @@ ast *ast_new(struct lang *L, int kind, srcloc loc, int n, const value *v,
              const srcloc *vloc);
 ast *ast_block(struct lang *L, int kind, srcloc loc, int n, const value *v,
                const srcloc *vloc, ast_list kids);
+/* A copy of node, its values and their places, without kids or next, in
+ * mem. */
+struct arena;
+ast *ast_clone_node(struct arena *mem, const ast *node);
 ast_list ast_list_add(ast_list l, ast *node);
 ast_list ast_list_join(ast_list a, ast_list b);
 static inline ast_list ast_list_empty(void) {

@@ -8,10 +8,11 @@
 static struct {
   FILE *out;
   int errors;
+  unsigned long messages; /* of every level, shown or not */
   bool quiet_warnings;
   diag_context_fn context;
   void *context_ud;
-} diag = {NULL, 0, false, NULL, NULL};
+} diag = {NULL, 0, 0, false, NULL, NULL};
 
 static FILE *stream(void) {
   return diag.out ? diag.out : stderr;
@@ -58,6 +59,7 @@ static void show_line(FILE *out, srcfile *f, uint32_t off) {
 }
 
 void diag_vat(diag_level level, srcloc at, const char *fmt, va_list ap) {
+  diag.messages++;
   if (level == DIAG_WARNING && diag.quiet_warnings) return;
   FILE *out = stream();
   srcfile *f = at.file == UINT32_MAX ? NULL : srcfile_get(at.file);
@@ -96,6 +98,10 @@ void diag_set_context(diag_context_fn fn, void *ud) {
 
 int diag_error_count(void) {
   return diag.errors;
+}
+
+unsigned long diag_count(void) {
+  return diag.messages;
 }
 
 bool diag_too_many(void) {

@@ -52,6 +52,8 @@ typedef void (*diag_context_fn)(void *ud, FILE *out);
 void diag_set_context(diag_context_fn fn, void *ud);
 
 int diag_error_count(void);
+/* Messages of every level so far (warnings too when they are quiet). */
+unsigned long diag_count(void);
 bool diag_too_many(void);
 void diag_set_quiet_warnings(bool quiet);
 /* Restarts counting (tests run several scenes in one process). */

@@ -507,7 +507,7 @@ static double fn_seed(double n) {
   return (double)rnd.n++;
 }
 
-static bool fn_rand(double stream, double *out) {
+bool expr_rand(double stream, double *out) {
   if (!(stream >= 0 && stream < (double)rnd.n)) return false;
   uint32_t *s = &rnd.state[(size_t)stream];
   *s = *s * 1812433253u + 12345u;
@@ -847,7 +847,7 @@ static value call_number(lang *L, int fn, srcloc at, ast **argv, int argc) {
   case K_SEED: return value_float(fn_seed(a));
   case K_RAND: {
     double r;
-    if (!fn_rand(trunc(a), &r)) {
+    if (!expr_rand(trunc(a), &r)) {
       diag_error(at, "rand(%g): no random stream %g; make one with seed()", a,
                  a);
       return value_float(0);

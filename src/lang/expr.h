@@ -23,6 +23,9 @@ value expr_member(struct lang *L, value a, int member, srcloc at);
 bool expr_is_constant(int keyword);
 value expr_constant(struct lang *L, int keyword, srcloc at);
 value expr_call(struct lang *L, int fn, srcloc at, ast_list args);
+/* rand(stream) of a stream that exists: the next number, as expr_call
+ * gives it; false (nothing drawn) when there is no such stream. */
+bool expr_rand(double stream, double *out);
 /* <a, b, ...>: n floats into a vector of n components. */
 value expr_pack(struct lang *L, srcloc at, int n, const value *comps);
 value expr_select(struct lang *L, value cond, value a, value b, srcloc at);

@@ -12,6 +12,7 @@
 #include "lang/expr.h"
 #include "lang/fileio.h"
 #include "lang/srcfile.h"
+#include "lang/stcache.h"
 #include "lang/symtab.h"
 #include "lang/xcache.h"
 #include "parser.h"
@@ -37,6 +38,7 @@ bool lang_parse_nested(lang *L, int start, value *result, int *term) {
   np->frame = L->src.n_frames - 1;
   np->suspect = false;
   np->array_state = 0;
+  np->brace_base = L->n_open_braces;
   arena_mark mark = arena_save(&L->ast_mem);
   L->start_token = start;
   L->result.kind = VAL_NONE;
@@ -106,6 +108,7 @@ static void run(parse_job *job) {
     if (L.files[i]->fp) fclose(L.files[i]->fp);
   free(L.files);
   source_free(&L);
+  stc_reset(&L);
   xc_reset(&L);
   symtab_reset();
   expr_random_reset();

@@ -38,6 +38,9 @@ typedef struct lang_options {
   int frame_number, initial_frame, final_frame;
   bool dump_ast;
   FILE *dump_out;
+  /* every object statement read token by token, never from a template
+     (stcache.h): for checking that templates change nothing */
+  bool no_templates;
   /* no #include and no #fopen at all (fuzzing) */
   bool no_file_access;
   /* the largest array allowed; 0 for the default */
@@ -70,6 +73,7 @@ typedef struct nested_parse {
   /* after 'array': 1 while its [sizes] are being read, with the bracket
    * depth, so that ARRAY_END can be sent after the last ']' */
   int array_state, array_depth;
+  int brace_base; /* the '{' open when it started (n_open_braces) */
 } nested_parse;
 
 /* A function body being read: its parameters and sum/prod variables. */
@@ -144,6 +148,8 @@ typedef struct lang {
   sym_id last_tok_sym, prev_tok_sym, cur_tok_sym;
   /* directive expressions compiled so far (xcache.h) */
   struct xcache *xc;
+  /* object statements kept as templates (stcache.h) */
+  struct stcache *stc;
   /* the array element last delivered as UNDEFINED_ELEM, for messages */
   char undefined_elem[128];
   /* the identifier a #declare or #local is reading the value of (and

@@ -14,6 +14,7 @@
 #include "lang/fileio.h"
 #include "lang/lang.h"
 #include "lang/lex.h"
+#include "lang/stcache.h"
 #include "lang/xcache.h"
 #include "parser.h"
 
@@ -1475,6 +1476,18 @@ static int id_token(value_kind k) {
   }
 }
 
+int source_id_token(int k) {
+  return id_token((value_kind)k);
+}
+
+bool source_frame_repeats(const lang *L, const frame *f) {
+  if (f->kind == FRAME_MACRO) return true;
+  for (uint32_t i = f->cond_base; i < L->src.n_conds; i++)
+    if (L->src.conds[i].kind == COND_WHILE || L->src.conds[i].kind == COND_FOR)
+      return true;
+  return false;
+}
+
 static int deliver_string(lang *L, srcfile *file, srcloc at, YYSTYPE *lval) {
   const char *p = file->text + at.off;
   size_t n = 0;
@@ -1742,7 +1755,26 @@ int source_next(lang *L, void *lvalp, srcloc *loc) {
   L->last_tok = t;
   L->last_loc = *loc;
   L->last_tok_sym = L->cur_tok_sym;
+  /* a statement from a template is, until the parser takes it, its
+     first keyword (for a syntax error there) */
+  if (t == OBJECT_AST) L->last_tok = stc_keyword(((YYSTYPE *)lvalp)->tmpl);
   return t;
+}
+
+/* Token i of frame f is delivered to the parser as it is: the run of
+ * plain tokens goes on, or a new one begins. */
+static void note_plain(source *s, const frame *f, uint32_t i) {
+  unsigned long diags = diag_count();
+  if (s->run_file == f->file && s->run_frame == s->n_frames - 1 &&
+      s->run_next == i && s->run_diags == diags) {
+    s->run_next = i + 1;
+    return;
+  }
+  s->run_file = f->file;
+  s->run_frame = s->n_frames - 1;
+  s->run_start = i;
+  s->run_next = i + 1;
+  s->run_diags = diags;
 }
 
 static int next_token(lang *L, YYSTYPE *lval, srcloc *loc) {
@@ -1751,6 +1783,7 @@ static int next_token(lang *L, YYSTYPE *lval, srcloc *loc) {
   for (;;) {
     /* a directive run just now may have given a token back */
     if (L->pending_token) {
+      s->run_file = NULL; /* anything but a plain token ends the run */
       int t = L->pending_token;
       L->pending_token = 0;
       *loc = s->last;
@@ -1768,11 +1801,13 @@ static int next_token(lang *L, YYSTYPE *lval, srcloc *loc) {
         (f->pos >= f->end || is_directive(tok_kind(f->file->kind[f->pos])))) {
       /* #version's value ends before a directive or the end of its file
          even without ';' */
+      s->run_file = NULL;
       *loc = loc_of(f, f->pos < f->end ? f->pos : f->end);
       return END;
     }
     if (f->pos >= f->end) {
       s->last = loc_of(f, f->end);
+      s->run_file = NULL;
       pop_frame(L);
       continue;
     }
@@ -1781,15 +1816,26 @@ static int next_token(lang *L, YYSTYPE *lval, srcloc *loc) {
     int kind = tok_kind(word);
     *loc = loc_of(f, i);
     if (L->undefined_kw_file == f->file && L->undefined_kw_pos == i) {
+      s->run_file = NULL;
       L->undefined_kw_file = NULL;
       s->last = *loc;
       return UNDEFINED_ELEM;
     }
     s->last = *loc;
     if (is_directive(kind)) {
+      s->run_file = NULL;
       directive(L, kind, *loc);
       continue;
     }
+    if (stc_starts(kind) && L->stc) {
+      const stc_tmpl *t = stc_replay(L, i);
+      if (t) {
+        s->run_file = NULL;
+        lval->tmpl = t;
+        return OBJECT_AST;
+      }
+    }
+    note_plain(s, f, i);
     track_array_sizes(L, kind);
     track_function_braces(L, kind);
     switch (kind) {
@@ -1844,11 +1890,14 @@ static int next_token(lang *L, YYSTYPE *lval, srcloc *loc) {
         b->deprecated_shown = true;
       }
       if (b->val.kind == VAL_MACRO && raw_peek(L, 0) == '(') {
+        s->run_file = NULL;
         call_macro(L, b->val.u.macro, *loc);
         continue;
       }
-      if (b->val.kind == VAL_ARRAY && raw_peek(L, 0) == '[')
+      if (b->val.kind == VAL_ARRAY && raw_peek(L, 0) == '[') {
+        s->run_file = NULL;
         return deliver_element(L, sym, b->val.u.arr, *loc, lval);
+      }
       lval->val = b->val;
       return id_token((value_kind)b->val.kind);
     }

@@ -70,6 +70,15 @@ typedef struct source {
   long macro_calls; /* in the whole parse, against lang_options.call_limit */
   srcloc last;      /* the last token delivered, for messages at the end */
   const char *scene_dir;
+  /* The plain tokens delivered last: tokens run_start to run_next - 1 of
+   * run_file, from the frame at depth run_frame, one after the other
+   * with nothing else delivered or done, and no message, between them
+   * (run_diags: diag_count() at the first).  The statement templates
+   * (stcache.h) learn only statements read that way. */
+  const srcfile *run_file;
+  int run_frame;
+  uint32_t run_start, run_next;
+  unsigned long run_diags;
 } source;
 
 void source_init(struct lang *L);
@@ -93,6 +102,13 @@ void source_push_back(struct lang *L, int token, const void *lval, srcloc loc);
 int source_unclosed(struct lang *L, srcloc *at);
 /* Whether a token can end an operand (a number, an identifier, ')'...). */
 bool source_ends_operand(int token);
+/* Whether what frame f reads can be read again: a macro's body, or
+ * inside a #while or #for.  Elsewhere (the straight lines of a file,
+ * which may hold millions of declarations) the caches of xcache.h and
+ * stcache.h would only cost memory. */
+bool source_frame_repeats(const struct lang *L, const frame *f);
+/* The token an identifier whose value is of kind k is delivered as. */
+int source_id_token(int k);
 /* Where the token source is now (for messages about the next token). */
 srcloc source_here(struct lang *L);
 /* Ends the function bodies whose last '}' has been read (their parameter

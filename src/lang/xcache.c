@@ -10,6 +10,7 @@
  * keeps the place the grammar's action would pass for its messages. */
 #include "lang/xcache.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -621,6 +622,20 @@ static value run(xrun *r, const xnode *nd) {
     return expr_pack(L, nd->loc, nd->n, comp);
   }
   case XN_CALL: {
+    if (nd->tok == K_RAND && nd->n == 1) {
+      /* rand(R) of a stream that exists, without the argument list:
+         what expr_call gives */
+      value a = run(r, nd->kid[0]);
+      double x;
+      if (a.kind == VAL_FLOAT && expr_rand(trunc(a.u.v[0]), &x))
+        return value_float(x);
+      ast arg = {.kind = AST_VALUE,
+                 .n = 1,
+                 .loc = nd->kid[0]->first,
+                 .v = &a,
+                 .vloc = &nd->kid[0]->first};
+      return expr_call(L, nd->tok, nd->loc, ast_list_one(&arg));
+    }
     /* the argument list the grammar's arg rule builds */
     ast arg[XC_MAX_ARGS];
     value val[XC_MAX_ARGS];
@@ -648,16 +663,16 @@ static bool numeric_kind(int k) {
   return k == VAL_FLOAT || k == VAL_VECTOR || k == VAL_COLOUR;
 }
 
-/* Whether the directive at f's position can run again: in a macro's
- * body or inside a #while or #for.  Elsewhere (the straight lines of a
- * file, which may hold millions of declarations) compiling would only
- * cost memory. */
-static bool repeats(const lang *L, const frame *f) {
-  if (f->kind == FRAME_MACRO) return true;
-  for (uint32_t i = f->cond_base; i < L->src.n_conds; i++)
-    if (L->src.conds[i].kind == COND_WHILE || L->src.conds[i].kind == COND_FOR)
-      return true;
-  return false;
+/* The values of the identifiers for a run, when each is a number, a
+ * vector or a colour. */
+static bool bind_idents(lang *L, const sym_id *idents, int n, xrun *r) {
+  r->L = L;
+  for (int i = 0; i < n; i++) {
+    binding *b = sym_lookup(idents[i]);
+    if (!b || b->deprecated || !numeric_kind(b->val.kind)) return false;
+    r->vals[i] = &b->val;
+  }
+  return true;
 }
 
 xc_result xc_eval(lang *L, int start, value *result, int *term) {
@@ -665,7 +680,7 @@ xc_result xc_eval(lang *L, int start, value *result, int *term) {
       diag_too_many())
     return XC_NO;
   frame *f = &L->src.frames[L->src.n_frames - 1];
-  if (f->pos >= f->end || !repeats(L, f)) return XC_NO;
+  if (f->pos >= f->end || !source_frame_repeats(L, f)) return XC_NO;
   xentry *e = entry(L, f->file->id, f->pos, start);
   xcache *c = L->xc;
   if (!e->start) {
@@ -680,12 +695,7 @@ xc_result xc_eval(lang *L, int start, value *result, int *term) {
   /* every identifier a number, a vector or a colour, before anything
      runs; otherwise the nested parse reads it as the grammar says */
   xrun r;
-  r.L = L;
-  for (int i = 0; i < e->n_idents; i++) {
-    binding *b = sym_lookup(e->idents[i]);
-    if (!b || b->deprecated || !numeric_kind(b->val.kind)) return XC_NO;
-    r.vals[i] = &b->val;
-  }
+  if (!bind_idents(L, e->idents, e->n_idents, &r)) return XC_NO;
   /* the entry, copied: the table may grow if anything the tree runs ever
      compiles another expression */
   const xentry done = *e;
@@ -707,4 +717,47 @@ xc_result xc_eval(lang *L, int start, value *result, int *term) {
   *result = v;
   if (term) *term = done.term;
   return XC_DONE;
+}
+
+/* ---- Expressions on their own (stcache.c) ---------------------------- */
+
+struct xc_tree {
+  xnode *root;
+  sym_id *idents;
+  int n_idents;
+};
+
+const xc_tree *xc_compile_at(lang *L, const srcfile *f, uint32_t pos,
+                             uint32_t end, uint32_t *after) {
+  xcache *c = L->xc;
+  if (!c) c = L->xc = xcalloc(1, sizeof *c);
+  xcomp x = {.L = L, .c = c, .f = f, .pos = pos, .end = end};
+  xnode *root = colour_expr(&x);
+  if (x.bad || x.pos > end) return NULL;
+  xc_tree *t = arena_zalloc(&c->mem, sizeof *t);
+  t->root = root;
+  t->n_idents = x.n_idents;
+  t->idents = arena_dup(&c->mem, x.idents,
+                        (size_t)(x.n_idents ? x.n_idents : 1) * sizeof(sym_id));
+  *after = x.pos;
+  return t;
+}
+
+bool xc_pure_token(int k) {
+  if (k == K_RAND || k == K_SEED || k == K_SELECT || k == K_VERSION ||
+      k == K_NOW)
+    return false;
+  return is_rgb_kw(k) || is_member(k) || is_num_fn(k) || expr_is_constant(k);
+}
+
+int xc_tree_idents(const xc_tree *t, const sym_id **idents) {
+  *idents = t->idents;
+  return t->n_idents;
+}
+
+bool xc_tree_run(lang *L, const xc_tree *t, value *result) {
+  xrun r;
+  if (!bind_idents(L, t->idents, t->n_idents, &r)) return false;
+  *result = run(&r, t->root);
+  return true;
 }

@@ -20,6 +20,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "lang/symtab.h"
 #include "lang/value.h"
 
 struct lang;
@@ -45,6 +46,27 @@ bool xc_skip_known(struct lang *L, const struct srcfile *f, uint32_t pos,
                    int mode, uint32_t *after, int *stop);
 void xc_skip_learn(struct lang *L, const struct srcfile *f, uint32_t pos,
                    int mode, uint32_t after, int stop);
+
+/* One expression compiled on its own, for the statement templates
+ * (stcache.h): the grammar's colour_head with no colour items after it
+ * (an expr, an rgb form, color with either) at token pos of f, ending
+ * before end.  NULL when the compiler does not know it; else *after is
+ * the token after it.  It lives until xc_reset. */
+typedef struct xc_tree xc_tree;
+const xc_tree *xc_compile_at(struct lang *L, const struct srcfile *f,
+                             uint32_t pos, uint32_t end, uint32_t *after);
+/* Whether a keyword is one such a tree may hold whose value is the same
+ * each time it is read with the same identifiers: a constant that does
+ * not change during a parse (not version, not now), a built-in function
+ * other than rand, seed and select (whose result's kind depends on its
+ * condition), an rgb form or a member. */
+bool xc_pure_token(int kind);
+/* Its identifiers, in token order. */
+int xc_tree_idents(const xc_tree *t, const sym_id **idents);
+/* Evaluates it as the grammar's actions would.  False, with nothing
+ * evaluated, when one of its identifiers is not a number, a vector or a
+ * colour (or is deprecated). */
+bool xc_tree_run(struct lang *L, const xc_tree *t, value *result);
 
 /* Forgets every compiled expression (the end of a parse). */
 void xc_reset(struct lang *L);

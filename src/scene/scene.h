@@ -280,6 +280,8 @@ typedef struct scene {
   arena mem;
   object **objects;
   size_t n_objects, cap_objects;
+  /* object statements the parser was given from a template (--stats) */
+  size_t n_templated;
   light **lights;
   size_t n_lights, cap_lights;
   camera cam;
