@@ -1,5 +1,6 @@
 #include "util/arena.h"
 
+#include <pthread.h>
 #include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -41,6 +42,8 @@ struct arena_block {
   /* bytes from the start that may not be zero: past them a mapped block
      is still as the system gave it, all zeros */
   size_t dirty;
+  /* a mapped block: bytes from the start given to the prefault thread */
+  size_t asked;
   _Alignas(16) unsigned char data[];
 };
 
@@ -169,6 +172,112 @@ static size_t block_size(const arena *a, size_t size) {
   return size > bs ? size : bs;
 }
 
+/* ---- Backing pages ahead, on another thread -------------------------- */
+
+/* The first write to memory the system has not given the process yet is
+ * slow: the kernel clears the page, and on these virtual machines the
+ * host backs it, at 1 GB/s or less when its memory is cold.  An arena
+ * filled by a million objects spent a third of the parse there.  So a
+ * thread of its own asks the kernel to back the next huge pages of a
+ * mapped block being filled (MADV_POPULATE_WRITE: nothing is read or
+ * written from user space, the contents stay zero) while the filling
+ * goes on; the filling then finds them ready.  Where the kernel does not
+ * know the request, nothing changes. */
+#define PREFAULT_AHEAD (2 * ((size_t)2 << 20))
+#define PREFAULT_QUEUE 8
+
+typedef struct prefault_job {
+  const arena_block *block;
+  unsigned char *lo;
+  size_t len;
+} prefault_job;
+
+static struct {
+  pthread_mutex_t mu;
+  pthread_cond_t cv;
+  pthread_once_t once;
+  bool running;
+  prefault_job queue[PREFAULT_QUEUE];
+  int n;
+  const arena_block *busy; /* the block the thread is backing now */
+} pf = {PTHREAD_MUTEX_INITIALIZER,
+        PTHREAD_COND_INITIALIZER,
+        PTHREAD_ONCE_INIT,
+        false,
+        {{0}},
+        0,
+        NULL};
+
+static void *prefault_main(void *arg) {
+  (void)arg;
+  pthread_mutex_lock(&pf.mu);
+  for (;;) {
+    while (pf.n == 0) pthread_cond_wait(&pf.cv, &pf.mu);
+    prefault_job j = pf.queue[0];
+    memmove(&pf.queue[0], &pf.queue[1], (size_t)--pf.n * sizeof *pf.queue);
+    pf.busy = j.block;
+    pthread_mutex_unlock(&pf.mu);
+#ifdef MADV_POPULATE_WRITE
+    (void)madvise(j.lo, j.len, MADV_POPULATE_WRITE);
+#endif
+    pthread_mutex_lock(&pf.mu);
+    pf.busy = NULL;
+    pthread_cond_broadcast(&pf.cv);
+  }
+  return NULL;
+}
+
+static void prefault_start(void) {
+  pthread_attr_t at;
+  pthread_t t;
+  if (pthread_attr_init(&at) != 0) return;
+  (void)pthread_attr_setdetachstate(&at, PTHREAD_CREATE_DETACHED);
+  (void)pthread_attr_setstacksize(&at, (size_t)64 << 10);
+  pf.running = pthread_create(&t, &at, prefault_main, NULL) == 0;
+  pthread_attr_destroy(&at);
+}
+
+/* Block b is filled up to b->used: the next pages are asked for. */
+static void prefault_ahead(arena_block *b) {
+#ifdef MADV_POPULATE_WRITE
+  size_t end = b->mapped - sizeof *b; /* from data[0] */
+  size_t want = b->used + PREFAULT_AHEAD;
+  if (want > end) want = end;
+  if (b->asked >= want) return;
+  /* whole huge pages of the mapping: data[0] is sizeof *b past its start */
+  const size_t huge = (size_t)2 << 20;
+  size_t lo = (b->asked + sizeof *b + huge - 1) & ~(huge - 1);
+  size_t hi = (want + sizeof *b + huge - 1) & ~(huge - 1);
+  if (hi > b->mapped) hi = b->mapped;
+  b->asked = want;
+  if (hi <= lo) return;
+  pthread_once(&pf.once, prefault_start);
+  if (!pf.running) return;
+  pthread_mutex_lock(&pf.mu);
+  if (pf.n < PREFAULT_QUEUE) {
+    pf.queue[pf.n++] = (prefault_job){b, (unsigned char *)b + lo, hi - lo};
+    pthread_cond_broadcast(&pf.cv);
+  }
+  pthread_mutex_unlock(&pf.mu);
+#else
+  (void)b;
+#endif
+}
+
+/* Before a mapped block is unmapped: nothing of it is asked for. */
+static void prefault_forget(const arena_block *b) {
+  if (!pf.running) return;
+  pthread_mutex_lock(&pf.mu);
+  for (int i = 0; i < pf.n;)
+    if (pf.queue[i].block == b)
+      memmove(&pf.queue[i], &pf.queue[i + 1],
+              (size_t)(--pf.n - i) * sizeof *pf.queue);
+    else
+      i++;
+  while (pf.busy == b) pthread_cond_wait(&pf.cv, &pf.mu);
+  pthread_mutex_unlock(&pf.mu);
+}
+
 /* A block for bs bytes: from malloc when small, else mapped on a huge
  * page boundary (its header included in the first page). */
 static arena_block *block_new(size_t bs) {
@@ -189,6 +298,8 @@ static arena_block *block_new(size_t bs) {
     b->mapped = len;
     b->size = len - sizeof *b;
     b->dirty = 0;
+    /* its first huge page is written at once, by the caller */
+    b->asked = ((size_t)2 << 20) - sizeof *b;
     return b;
   }
 #endif
@@ -197,6 +308,7 @@ static arena_block *block_new(size_t bs) {
   b->mapped = 0;
   b->size = bs;
   b->dirty = bs;
+  b->asked = 0;
   return b;
 }
 
@@ -206,6 +318,7 @@ static void block_free(arena_block *b) {
   UNPOISON(b->data, b->size);
 #ifdef MAP_ANONYMOUS
   if (b->mapped) {
+    prefault_forget(b);
     munmap(b, b->mapped);
     return;
   }
@@ -235,6 +348,7 @@ static void *alloc_in(arena *a, size_t size, bool *fresh) {
   if (fresh) *fresh = b->used >= b->dirty;
   b->used += size;
   if (b->used > b->dirty) b->dirty = b->used;
+  if (b->mapped && b->used + PREFAULT_AHEAD > b->asked) prefault_ahead(b);
   a->total += size;
   return p;
 }
