@@ -864,8 +864,42 @@ static inline void wide_entries(const bvh4_node *n, const slab_ray *s,
 #endif
 }
 
-bool bvh4_traverse(const bvh4_node *nodes, const ray *r, double tmin,
-                   double tmax, bvh_leaf_fn leaf, void *ctx) {
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define WIDE_AVX 1
+/* wide_entries in one pass of four AVX lanes: the same operations on each
+ * lane as SSE2's pairs (max and min take their operands in the same
+ * order, so NaNs fall the same way), so the same distances. */
+__attribute__((target("avx"))) static inline void
+wide_entries_avx(const bvh4_node *n, const slab_ray *s, const int neg[3],
+                 double tmin, double tmax, double t[4]) {
+  const __m256d round = _mm256_set1_pd(BOX_FAR_ROUNDING);
+  __m256d lo = _mm256_set1_pd(tmin), hi = _mm256_set1_pd(tmax);
+  for (int a = 0; a < 3; a++) {
+    const float *nb = neg[a] ? n->hi[a] : n->lo[a];
+    const float *fb = neg[a] ? n->lo[a] : n->hi[a];
+    __m256d o = _mm256_set1_pd(s->o[a]), inv = _mm256_set1_pd(s->inv[a]);
+    __m256d near = _mm256_cvtps_pd(_mm_loadu_ps(nb));
+    __m256d far = _mm256_cvtps_pd(_mm_loadu_ps(fb));
+    __m256d t0 = _mm256_mul_pd(_mm256_sub_pd(near, o), inv);
+    __m256d t1 =
+        _mm256_mul_pd(_mm256_mul_pd(_mm256_sub_pd(far, o), inv), round);
+    lo = _mm256_max_pd(t0, lo);
+    hi = _mm256_min_pd(t1, hi);
+  }
+  __m256d miss = _mm256_cmp_pd(lo, hi, _CMP_GT_OQ);
+  _mm256_storeu_pd(t, _mm256_blendv_pd(lo, _mm256_set1_pd(INFINITY), miss));
+}
+#endif
+
+typedef void (*wide_entries_fn)(const bvh4_node *n, const slab_ray *s,
+                                const int neg[3], double tmin, double tmax,
+                                double t[4]);
+
+/* The walk, for each way of testing a node's four boxes. */
+static inline __attribute__((always_inline)) bool
+wide_walk(const bvh4_node *nodes, const ray *r, double tmin, double tmax,
+          bvh_leaf_fn leaf, void *ctx, wide_entries_fn entries) {
   slab_ray s = {{r->o.x, r->o.y, r->o.z}, {0}, {0}, {0}};
   double d[3] = {r->d.x, r->d.y, r->d.z};
   int neg[3];
@@ -889,7 +923,7 @@ bool bvh4_traverse(const bvh4_node *nodes, const ray *r, double tmin,
     double t[4];
     int order[4], m = 0;
     tests += n->n;
-    wide_entries(n, &s, neg, tmin, tmax, t);
+    entries(n, &s, neg, tmin, tmax, t);
     for (int k = 0; k < (int)n->n; k++) {
       if (t[k] == INFINITY) continue;
       /* insertion by entry distance, nearest first */
@@ -929,6 +963,43 @@ bool bvh4_traverse(const bvh4_node *nodes, const ray *r, double tmin,
     }
     node = next;
   }
+}
+
+#ifdef WIDE_AVX
+__attribute__((target("avx"))) static bool
+wide_walk_avx(const bvh4_node *nodes, const ray *r, double tmin, double tmax,
+              bvh_leaf_fn leaf, void *ctx) {
+  return wide_walk(nodes, r, tmin, tmax, leaf, ctx, wide_entries_avx);
+}
+#endif
+
+/* Whether the walk uses AVX: -1 not decided yet (the processor is asked
+ * once; the answer is the same on every thread). */
+static int use_avx = -1;
+
+bool bvh4_set_avx(int mode) {
+#ifdef WIDE_AVX
+  __builtin_cpu_init();
+  int have = __builtin_cpu_supports("avx") ? 1 : 0;
+  __atomic_store_n(&use_avx, mode < 0 ? have : mode && have, __ATOMIC_RELAXED);
+  return mode > 0 ? have : true;
+#else
+  __atomic_store_n(&use_avx, 0, __ATOMIC_RELAXED);
+  return mode <= 0;
+#endif
+}
+
+bool bvh4_traverse(const bvh4_node *nodes, const ray *r, double tmin,
+                   double tmax, bvh_leaf_fn leaf, void *ctx) {
+#ifdef WIDE_AVX
+  int avx = __atomic_load_n(&use_avx, __ATOMIC_RELAXED);
+  if (avx < 0) {
+    bvh4_set_avx(-1);
+    avx = __atomic_load_n(&use_avx, __ATOMIC_RELAXED);
+  }
+  if (avx) return wide_walk_avx(nodes, r, tmin, tmax, leaf, ctx);
+#endif
+  return wide_walk(nodes, r, tmin, tmax, leaf, ctx, wide_entries);
 }
 
 /* The scene's leaves: objects, with the tie rule of hit_before. */

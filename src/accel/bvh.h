@@ -87,6 +87,12 @@ bvh4_node *bvh4_collapse(const bvh_node *nodes, uint32_t n_nodes,
  * arithmetic, children visited nearest first. */
 bool bvh4_traverse(const bvh4_node *nodes, const ray *r, double tmin,
                    double tmax, bvh_leaf_fn leaf, void *ctx);
+/* How bvh4_traverse tests a node's four boxes: with AVX when the
+ * processor has it (mode -1, the default; x86-64 only), with pairs of
+ * SSE2 lanes (0), with AVX (1).  Both give the same distances.  Returns
+ * false when the mode cannot be had here (then the pairs are used).  For
+ * tests and measurements. */
+bool bvh4_set_avx(int mode);
 
 typedef struct bvh {
   bvh_node *nodes;

@@ -365,8 +365,13 @@ static void soup_matches_brute_force(int n, int rays, double size,
  * along the best of three. */
 static void mesh_hierarchy_matches_brute_force(void **state) {
   (void)state;
-  soup_matches_brute_force(400, 100000, 1.5, 4242);
-  soup_matches_brute_force(20000, 2500, 0.3, 4343);
+  /* the wide walk's two ways of testing four boxes (SSE2 pairs, AVX) */
+  for (int avx = 0; avx <= 1; avx++) {
+    if (!bvh4_set_avx(avx)) continue; /* no AVX here */
+    soup_matches_brute_force(400, 100000, 1.5, 4242);
+    soup_matches_brute_force(20000, 2500, 0.3, 4343);
+  }
+  bvh4_set_avx(-1);
 }
 
 /* Random scenes of spheres, boxes, triangles, polygons and small meshes:
