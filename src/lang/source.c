@@ -1193,10 +1193,14 @@ static bool parse_macro_arg(lang *L, macro_arg *a, int *term) {
 /* After argument n of a call of m with no comma after it: is the next
  * token one that may begin another argument?  Reported when not. */
 static bool more_args(lang *L, const macro_def *m, int n) {
-  frame *f = top(L);
-  int k = L->pending_token ? L->pending_token : raw_peek(L, 0);
-  if (k != ';' && k != '}' && k != ']') return true;
-  srcloc at = L->pending_token ? L->pending_loc : loc_of(f, f->pos);
+  /* the argument may have read to the end of the input (a directive in
+     it, then nothing): no frame is left */
+  bool ended = !L->pending_token && L->src.n_frames == 0;
+  int k = L->pending_token ? L->pending_token : ended ? 0 : raw_peek(L, 0);
+  if (!ended && k != ';' && k != '}' && k != ']') return true;
+  srcloc at = L->pending_token ? L->pending_loc
+              : ended          ? L->src.last
+                               : loc_of(top(L), top(L)->pos);
   diag_error(at, "expected ',' or ')' after argument %d of macro %s", n,
              sym_name(m->name));
   L->aborted = true;
