@@ -87,7 +87,8 @@ static const char *include_dir(void) {
 static void print_parse(double parse, const scene *s) {
   fprintf(stderr, "Parse time   %10.3f s\n", parse);
   if (s->n_templated)
-    fprintf(stderr, "Templates    %10zu object statements read from one\n",
+    fprintf(stderr,
+            "Templates    %10zu object statements taken from templates\n",
             s->n_templated);
 }
 
