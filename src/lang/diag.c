@@ -61,7 +61,13 @@ static void show_line(FILE *out, srcfile *f, uint32_t off) {
 void diag_vat(diag_level level, srcloc at, const char *fmt, va_list ap) {
   diag.messages++;
   if (level == DIAG_WARNING && diag.quiet_warnings) return;
-  FILE *out = stream();
+  /* the message is made whole in memory, then written at once: stderr
+     has no buffer, and a write per character made a warning repeated by
+     a loop cost more than the loop */
+  char *text = NULL;
+  size_t text_len = 0;
+  FILE *mem = open_memstream(&text, &text_len);
+  FILE *out = mem ? mem : stream();
   srcfile *f = at.file == UINT32_MAX ? NULL : srcfile_get(at.file);
   if (f) {
     char where[512];
@@ -74,6 +80,12 @@ void diag_vat(diag_level level, srcloc at, const char *fmt, va_list ap) {
   fputc('\n', out);
   if (f) show_line(out, f, at.off);
   if (level != DIAG_NOTE && diag.context) diag.context(diag.context_ud, out);
+  if (mem) {
+    fclose(mem);
+    fwrite(text, 1, text_len, stream());
+    fflush(stream());
+    free(text);
+  }
   if (level == DIAG_ERROR) diag.errors++;
 }
 
