@@ -1768,9 +1768,8 @@ int source_next(lang *L, void *lvalp, srcloc *loc) {
 /* Token i of frame f is delivered to the parser as it is: the run of
  * plain tokens goes on, or a new one begins. */
 static void note_plain(source *s, const frame *f, uint32_t i) {
-  unsigned long diags = diag_count();
   if (s->run_file == f->file && s->run_frame == s->n_frames - 1 &&
-      s->run_next == i && s->run_diags == diags) {
+      s->run_next == i) {
     s->run_next = i + 1;
     return;
   }
@@ -1778,7 +1777,7 @@ static void note_plain(source *s, const frame *f, uint32_t i) {
   s->run_frame = s->n_frames - 1;
   s->run_start = i;
   s->run_next = i + 1;
-  s->run_diags = diags;
+  s->run_diags = diag_count();
 }
 
 static int next_token(lang *L, YYSTYPE *lval, srcloc *loc) {
@@ -1831,7 +1830,7 @@ static int next_token(lang *L, YYSTYPE *lval, srcloc *loc) {
       directive(L, kind, *loc);
       continue;
     }
-    if (stc_starts(kind) && L->stc) {
+    if (L->stc && stc_starts(kind)) {
       const stc_tmpl *t = stc_replay(L, i);
       if (t) {
         s->run_file = NULL;

@@ -72,9 +72,10 @@ typedef struct source {
   const char *scene_dir;
   /* The plain tokens delivered last: tokens run_start to run_next - 1 of
    * run_file, from the frame at depth run_frame, one after the other
-   * with nothing else delivered or done, and no message, between them
-   * (run_diags: diag_count() at the first).  The statement templates
-   * (stcache.h) learn only statements read that way. */
+   * with nothing else delivered or done between them (run_diags:
+   * diag_count() at the first).  The statement templates (stcache.h)
+   * learn only statements read that way, with no message since the
+   * run began. */
   const srcfile *run_file;
   int run_frame;
   uint32_t run_start, run_next;

@@ -622,20 +622,6 @@ static value run(xrun *r, const xnode *nd) {
     return expr_pack(L, nd->loc, nd->n, comp);
   }
   case XN_CALL: {
-    if (nd->tok == K_RAND && nd->n == 1) {
-      /* rand(R) of a stream that exists, without the argument list:
-         what expr_call gives */
-      value a = run(r, nd->kid[0]);
-      double x;
-      if (a.kind == VAL_FLOAT && expr_rand(trunc(a.u.v[0]), &x))
-        return value_float(x);
-      ast arg = {.kind = AST_VALUE,
-                 .n = 1,
-                 .loc = nd->kid[0]->first,
-                 .v = &a,
-                 .vloc = &nd->kid[0]->first};
-      return expr_call(L, nd->tok, nd->loc, ast_list_one(&arg));
-    }
     /* the argument list the grammar's arg rule builds */
     ast arg[XC_MAX_ARGS];
     value val[XC_MAX_ARGS];
@@ -651,6 +637,12 @@ static value run(xrun *r, const xnode *nd) {
                      .vloc = &loc[i]};
       args = ast_list_add(args, &arg[i]);
     }
+    /* rand(R) of a stream that exists: what expr_call gives, without
+       its checks of the arguments */
+    double x;
+    if (nd->tok == K_RAND && nd->n == 1 && val[0].kind == VAL_FLOAT &&
+        expr_rand(trunc(val[0].u.v[0]), &x))
+      return value_float(x);
     return expr_call(L, nd->tok, nd->loc, args);
   }
   case XN_RGB: return expr_rgb(L, nd->tok, run(r, nd->kid[0]), nd->loc);
