@@ -159,7 +159,6 @@ char *xstrdup(const char *s) {
  * objects faults a few dozen times instead of thousands (the faults, not
  * the filling, were most of the time of building a big scene). */
 #define ARENA_BLOCK_MAX ((size_t)64 << 20)
-#define HUGE_PAGE       ((size_t)2 << 20)
 #define ARENA_HUGE_FROM ((size_t)1 << 20)
 
 static size_t block_size(const arena *a, size_t size) {
@@ -183,7 +182,7 @@ static size_t block_size(const arena *a, size_t size) {
  * written from user space, the contents stay zero) while the filling
  * goes on; the filling then finds them ready.  Where the kernel does not
  * know the request, nothing changes. */
-#define PREFAULT_AHEAD (2 * ((size_t)2 << 20))
+#define PREFAULT_AHEAD (2 * HUGE_PAGE)
 #define PREFAULT_QUEUE 8
 
 typedef struct prefault_job {
@@ -233,7 +232,9 @@ static void prefault_start(void) {
   if (pthread_attr_init(&at) != 0) return;
   (void)pthread_attr_setdetachstate(&at, PTHREAD_CREATE_DETACHED);
   (void)pthread_attr_setstacksize(&at, (size_t)64 << 10);
-  pf.running = pthread_create(&t, &at, prefault_main, NULL) == 0;
+  __atomic_store_n(&pf.running,
+                   pthread_create(&t, &at, prefault_main, NULL) == 0,
+                   __ATOMIC_RELEASE);
   pthread_attr_destroy(&at);
 }
 
@@ -245,14 +246,13 @@ static void prefault_ahead(arena_block *b) {
   if (want > end) want = end;
   if (b->asked >= want) return;
   /* whole huge pages of the mapping: data[0] is sizeof *b past its start */
-  const size_t huge = (size_t)2 << 20;
-  size_t lo = (b->asked + sizeof *b + huge - 1) & ~(huge - 1);
-  size_t hi = (want + sizeof *b + huge - 1) & ~(huge - 1);
+  size_t lo = (b->asked + sizeof *b + HUGE_PAGE - 1) & ~(HUGE_PAGE - 1);
+  size_t hi = (want + sizeof *b + HUGE_PAGE - 1) & ~(HUGE_PAGE - 1);
   if (hi > b->mapped) hi = b->mapped;
   b->asked = want;
   if (hi <= lo) return;
   pthread_once(&pf.once, prefault_start);
-  if (!pf.running) return;
+  if (!__atomic_load_n(&pf.running, __ATOMIC_ACQUIRE)) return;
   pthread_mutex_lock(&pf.mu);
   if (pf.n < PREFAULT_QUEUE) {
     pf.queue[pf.n++] = (prefault_job){b, (unsigned char *)b + lo, hi - lo};
@@ -266,7 +266,7 @@ static void prefault_ahead(arena_block *b) {
 
 /* Before a mapped block is unmapped: nothing of it is asked for. */
 static void prefault_forget(const arena_block *b) {
-  if (!pf.running) return;
+  if (!__atomic_load_n(&pf.running, __ATOMIC_ACQUIRE)) return;
   pthread_mutex_lock(&pf.mu);
   for (int i = 0; i < pf.n;)
     if (pf.queue[i].block == b)
@@ -299,7 +299,7 @@ static arena_block *block_new(size_t bs) {
     b->size = len - sizeof *b;
     b->dirty = 0;
     /* its first huge page is written at once, by the caller */
-    b->asked = ((size_t)2 << 20) - sizeof *b;
+    b->asked = HUGE_PAGE - sizeof *b;
     return b;
   }
 #endif
