@@ -397,7 +397,8 @@ void stc_learn(lang *L, const ast *node, srcloc at, bool lookahead) {
     return;
   frame *f = &s->frames[s->n_frames - 1];
   /* the statement's tokens, delivered one after the other from this
-     frame, the last one just now, with no message since the first */
+     frame, the last one just now, with no message since their run
+     began */
   if (s->run_file != f->file || s->run_frame != s->n_frames - 1 ||
       s->run_next != f->pos || s->run_diags != diag_count() ||
       at.file != f->file->id)
@@ -414,8 +415,13 @@ void stc_learn(lang *L, const ast *node, srcloc at, bool lookahead) {
   if (fresh) t = arena_alloc(&L->stc->mem, sizeof *t);
   *t = (stc_tmpl){
       .file = f->file->id, .tok = t0, .end = f->pos, .relearnt = relearnt};
+  /* zeroed: no identifier covered, nothing found yet */
   stc_build *b = xcalloc(1, sizeof *b);
-  *b = (stc_build){.L = L, .c = L->stc, .f = f->file, .t0 = t0, .end = f->pos};
+  b->L = L;
+  b->c = L->stc;
+  b->f = f->file;
+  b->t0 = t0;
+  b->end = f->pos;
   unsigned long diags = diag_count();
   t->ok = build(b, node, t);
   /* running the holes said nothing: they said nothing the first time */
