@@ -6,7 +6,8 @@
  * rays its camera's (location <0, 3, -7>, look_at <0, 0.3, 0>, 16:9,
  * angle 50), one through the centre of each pixel of W x H.  Each side
  * builds its hierarchy (timed), then traces every ray for the nearest
- * hit on 1 and on THREADS threads (rows dealt out in turn), REPS times
+ * hit on 1 and on THREADS threads (each taking the next row not yet
+ * taken, so that a thread slowed by other work takes fewer), REPS times
  * each (default 3, the two in turn), keeping the best.  Printed:
  * build time, rays per second, the ratio scry / Embree (the issue's
  * target: at least 0.5), and how far the two agree (rays hit, largest
@@ -133,9 +134,9 @@ typedef struct tracer {
 typedef struct job {
   const tracer *t;
   const view *c;
-  int row0, step;
-  float *dist; /* w * h */
-  double cpu;  /* the thread's processor time */
+  int *next_row; /* shared by the run's threads */
+  float *dist;   /* w * h */
+  double cpu;    /* the thread's processor time */
 } job;
 
 static double thread_cpu(void) {
@@ -148,12 +149,15 @@ static void *run_rows(void *arg) {
   job *j = arg;
   const view *c = j->c;
   double t0 = thread_cpu();
-  for (int y = j->row0; y < c->h; y += j->step)
+  for (;;) {
+    int y = __atomic_fetch_add(j->next_row, 1, __ATOMIC_RELAXED);
+    if (y >= c->h) break;
     for (int x = 0; x < c->w; x++) {
       double d[3];
       ray_dir(c, x, y, d);
       j->dist[(size_t)y * c->w + x] = (float)j->t->trace(j->t->scene, c->o, d);
     }
+  }
   j->cpu = thread_cpu() - t0;
   return NULL;
 }
@@ -173,9 +177,10 @@ static timing trace_all(const tracer *t, const view *c, int n, float *dist) {
   pthread_t th[64];
   job jobs[64];
   if (n > 64) n = 64;
+  int next_row = 0;
   double t0 = now();
   for (int k = 0; k < n; k++) {
-    jobs[k] = (job){t, c, k, n, dist, 0};
+    jobs[k] = (job){t, c, &next_row, dist, 0};
     if (k && pthread_create(&th[k], NULL, run_rows, &jobs[k]) != 0) {
       fprintf(stderr, "embree: cannot start a thread\n");
       exit(1);

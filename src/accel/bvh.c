@@ -875,6 +875,7 @@ wide_entries_avx(const bvh4_node *n, const slab_ray *s, const int neg[3],
                  double tmin, double tmax, double t[4]) {
   const __m256d round = _mm256_set1_pd(BOX_FAR_ROUNDING);
   __m256d lo = _mm256_set1_pd(tmin), hi = _mm256_set1_pd(tmax);
+#pragma GCC unroll 3
   for (int a = 0; a < 3; a++) {
     const float *nb = neg[a] ? n->hi[a] : n->lo[a];
     const float *fb = neg[a] ? n->lo[a] : n->hi[a];
@@ -888,7 +889,11 @@ wide_entries_avx(const bvh4_node *n, const slab_ray *s, const int neg[3],
     hi = _mm256_min_pd(t1, hi);
   }
   __m256d miss = _mm256_cmp_pd(lo, hi, _CMP_GT_OQ);
-  _mm256_storeu_pd(t, _mm256_blendv_pd(lo, _mm256_set1_pd(INFINITY), miss));
+  /* (and, or rather than blendv, which gcc 12 turns into a branch a
+     lane) */
+  _mm256_storeu_pd(t,
+                   _mm256_or_pd(_mm256_and_pd(miss, _mm256_set1_pd(INFINITY)),
+                                _mm256_andnot_pd(miss, lo)));
 }
 #endif
 
@@ -989,15 +994,19 @@ bool bvh4_set_avx(int mode) {
 #endif
 }
 
-bool bvh4_traverse(const bvh4_node *nodes, const ray *r, double tmin,
-                   double tmax, bvh_leaf_fn leaf, void *ctx) {
-#ifdef WIDE_AVX
+bool bvh4_avx(void) {
   int avx = __atomic_load_n(&use_avx, __ATOMIC_RELAXED);
   if (avx < 0) {
     bvh4_set_avx(-1);
     avx = __atomic_load_n(&use_avx, __ATOMIC_RELAXED);
   }
-  if (avx) return wide_walk_avx(nodes, r, tmin, tmax, leaf, ctx);
+  return avx > 0;
+}
+
+bool bvh4_traverse(const bvh4_node *nodes, const ray *r, double tmin,
+                   double tmax, bvh_leaf_fn leaf, void *ctx) {
+#ifdef WIDE_AVX
+  if (bvh4_avx()) return wide_walk_avx(nodes, r, tmin, tmax, leaf, ctx);
 #endif
   return wide_walk(nodes, r, tmin, tmax, leaf, ctx, wide_entries);
 }

@@ -93,6 +93,9 @@ bool bvh4_traverse(const bvh4_node *nodes, const ray *r, double tmin,
  * false when the mode cannot be had here (then the pairs are used).  For
  * tests and measurements. */
 bool bvh4_set_avx(int mode);
+/* Whether bvh4_traverse uses AVX now (the processor is asked on the first
+ * call); the leaf tests that have an AVX form follow it. */
+bool bvh4_avx(void);
 
 typedef struct bvh {
   bvh_node *nodes;

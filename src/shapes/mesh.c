@@ -54,17 +54,36 @@ static inline vec3 normal_at(const mesh_data *d, uint32_t i) {
 /* One ray's walk through a mesh's hierarchy. */
 typedef struct mesh_walk {
   const mesh_data *d;
+  const ray *r;
   tri_ray tr;
   double tmin;
+  /* tr and tmin set up: on the first leaf (a ray that meets no leaf
+     needs neither) */
+  bool ready;
   hit *nearest; /* nearest hit: the best so far */
   hit *out;     /* every hit: kept up to max, the nearest ones */
   int n, max;
   unsigned crossings; /* the inside test */
 } mesh_walk;
 
+/* The smallest distance along r that counts, from POV-Ray's tolerance
+ * along the unit direction. */
+static double near_limit(const ray *r, double tmin) {
+  return fmax(tmin, MESH_TOLERANCE / v3_len(r->d));
+}
+
+/* Sets up the walk's triangle test, tmin being the caller's. */
+static inline void walk_ready(mesh_walk *w) {
+  if (w->ready) return;
+  w->tmin = near_limit(w->r, w->tmin);
+  tri_ray_setup(&w->tr, w->r);
+  w->ready = true;
+}
+
 static bool leaf_nearest(void *ctx, uint32_t first, uint32_t count,
                          double *tmax) {
   mesh_walk *w = ctx;
+  walk_ready(w);
   const mesh_data *d = w->d;
   bool any = false;
   for (uint32_t i = first; i < first + count; i++) {
@@ -81,6 +100,109 @@ static bool leaf_nearest(void *ctx, uint32_t first, uint32_t count,
   }
   return any;
 }
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define MESH_AVX 1
+
+/* A corner of a leaf's four triangles (its lanes), sheared as tri_shear_f
+ * does, in the same operations, so to the same bits. */
+typedef struct lanes_sheared {
+  __m256d x, y, z;
+} lanes_sheared;
+
+__attribute__((target("avx"))) static inline lanes_sheared
+shear_lanes(const tri_ray *tr, const float *p0, const float *p1,
+            const float *p2, const float *p3) {
+  /* each load takes one float past the vertex (the array has room) */
+  __m128 r[4] = {_mm_loadu_ps(p0), _mm_loadu_ps(p1), _mm_loadu_ps(p2),
+                 _mm_loadu_ps(p3)};
+  _MM_TRANSPOSE4_PS(r[0], r[1], r[2], r[3]);
+  __m256d z =
+      _mm256_sub_pd(_mm256_cvtps_pd(r[tr->kz]), _mm256_set1_pd(tr->o[2]));
+  __m256d x = _mm256_sub_pd(
+      _mm256_sub_pd(_mm256_cvtps_pd(r[tr->kx]), _mm256_set1_pd(tr->o[0])),
+      _mm256_mul_pd(_mm256_set1_pd(tr->sx), z));
+  __m256d y = _mm256_sub_pd(
+      _mm256_sub_pd(_mm256_cvtps_pd(r[tr->ky]), _mm256_set1_pd(tr->o[1])),
+      _mm256_mul_pd(_mm256_set1_pd(tr->sy), z));
+  return (lanes_sheared){x, y, z};
+}
+
+/* tri_edge in four lanes, without its exact second look: *doubt gains
+ * the lanes that would need it. */
+__attribute__((target("avx"))) static inline __m256d
+edge_lanes(lanes_sheared p, lanes_sheared q, __m256d *doubt) {
+  const __m256d abs = _mm256_castsi256_pd(_mm256_set1_epi64x(INT64_MAX));
+  __m256d ab = _mm256_mul_pd(q.x, p.y), cd = _mm256_mul_pd(q.y, p.x);
+  __m256d f = _mm256_sub_pd(ab, cd);
+  __m256d bound = _mm256_mul_pd(
+      _mm256_set1_pd(TRI_EDGE_DOUBT),
+      _mm256_add_pd(_mm256_and_pd(ab, abs), _mm256_and_pd(cd, abs)));
+  *doubt = _mm256_or_pd(
+      *doubt, _mm256_cmp_pd(_mm256_and_pd(f, abs), bound, _CMP_LE_OQ));
+  return f;
+}
+
+/* leaf_nearest with the leaf's triangles (at most four) in four AVX
+ * lanes: the same arithmetic on each lane as tri_hit_sheared's, so the
+ * same distances, and of equal ones the first triangle's, as the loop
+ * keeps.  A leaf where an edge function is too near zero for its plain
+ * sign is left to leaf_nearest. */
+__attribute__((target("avx"))) static bool
+leaf_nearest_avx(void *ctx, uint32_t first, uint32_t count, double *tmax) {
+  mesh_walk *w = ctx;
+  walk_ready(w);
+  const mesh_data *d = w->d;
+  const uint32_t(*t)[3] = d->tri + first;
+  /* lanes past count repeat the first triangle and are not looked at */
+  uint32_t k1 = count > 1, k2 = count > 2 ? 2 : 0, k3 = count > 3 ? 3 : 0;
+  lanes_sheared A = shear_lanes(&w->tr, d->v[t[0][0]], d->v[t[k1][0]],
+                                d->v[t[k2][0]], d->v[t[k3][0]]);
+  lanes_sheared B = shear_lanes(&w->tr, d->v[t[0][1]], d->v[t[k1][1]],
+                                d->v[t[k2][1]], d->v[t[k3][1]]);
+  lanes_sheared C = shear_lanes(&w->tr, d->v[t[0][2]], d->v[t[k1][2]],
+                                d->v[t[k2][2]], d->v[t[k3][2]]);
+  __m256d doubt = _mm256_setzero_pd();
+  __m256d u = edge_lanes(B, C, &doubt), v = edge_lanes(C, A, &doubt),
+          e = edge_lanes(A, B, &doubt);
+  int lanes = (1 << count) - 1;
+  if (_mm256_movemask_pd(doubt) & lanes)
+    return leaf_nearest(ctx, first, count, tmax);
+  const __m256d zero = _mm256_setzero_pd();
+  __m256d below = _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(u, zero, _CMP_LT_OQ),
+                                            _mm256_cmp_pd(v, zero, _CMP_LT_OQ)),
+                               _mm256_cmp_pd(e, zero, _CMP_LT_OQ));
+  __m256d above = _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(u, zero, _CMP_GT_OQ),
+                                            _mm256_cmp_pd(v, zero, _CMP_GT_OQ)),
+                               _mm256_cmp_pd(e, zero, _CMP_GT_OQ));
+  __m256d det = _mm256_add_pd(_mm256_add_pd(u, v), e);
+  __m256d out = _mm256_or_pd(_mm256_and_pd(below, above),
+                             _mm256_cmp_pd(det, zero, _CMP_EQ_OQ));
+  int in = ~_mm256_movemask_pd(out) & lanes;
+  if (!in) return false;
+  __m256d dist = _mm256_div_pd(
+      _mm256_mul_pd(_mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(u, A.z),
+                                                _mm256_mul_pd(v, B.z)),
+                                  _mm256_mul_pd(e, C.z)),
+                    _mm256_set1_pd(w->tr.sz)),
+      det);
+  __m256d ok =
+      _mm256_and_pd(_mm256_cmp_pd(dist, _mm256_set1_pd(w->tmin), _CMP_GT_OQ),
+                    _mm256_cmp_pd(dist, _mm256_set1_pd(*tmax), _CMP_LT_OQ));
+  in &= _mm256_movemask_pd(ok);
+  if (!in) return false;
+  double ts[4];
+  _mm256_storeu_pd(ts, dist);
+  int best = __builtin_ctz((unsigned)in);
+  for (int k = best + 1; k < (int)count; k++)
+    if ((in >> k & 1) && ts[k] < ts[best]) best = k;
+  *tmax = ts[best];
+  w->nearest->t = ts[best];
+  w->nearest->part = (int)(first + (uint32_t)best);
+  return true;
+}
+#endif
 
 /* Keeps the max nearest hits (in no order). */
 static void keep_hit(mesh_walk *w, double t, uint32_t tri) {
@@ -114,19 +236,21 @@ static bool leaf_crossings(void *ctx, uint32_t first, uint32_t count,
   return false; /* *tmax stays: every leaf on the way counts */
 }
 
-/* The smallest distance along r that counts, from POV-Ray's tolerance
- * along the unit direction. */
-static double near_limit(const ray *r, double tmin) {
-  return fmax(tmin, MESH_TOLERANCE / v3_len(r->d));
-}
-
 static bool mesh_intersect(const object *o, const ray *r, double tmin,
                            double tmax, hit *h) {
   const mesh_data *d = ((const mesh *)o->shape)->d;
   if (!d->n_tris) return false;
-  mesh_walk w = {.d = d, .tmin = near_limit(r, tmin), .nearest = h};
-  tri_ray_setup(&w.tr, r);
-  if (d->wide) return bvh4_traverse(d->wide, r, w.tmin, tmax, leaf_nearest, &w);
+  mesh_walk w = {.d = d, .r = r, .tmin = tmin, .nearest = h};
+  if (d->wide) {
+    bvh_leaf_fn leaf = leaf_nearest;
+#ifdef MESH_AVX
+    if (bvh4_avx()) leaf = leaf_nearest_avx;
+#endif
+    /* the boxes are met from the caller's tmin (the limit is not known
+       before the first leaf) */
+    return bvh4_traverse(d->wide, r, tmin, tmax, leaf, &w);
+  }
+  walk_ready(&w);
   return bvh_traverse(d->nodes, r, w.tmin, tmax, leaf_nearest, &w);
 }
 
@@ -154,7 +278,8 @@ static int mesh_all_hits(const object *o, const ray *r, double tmin,
   if (nearest_only && !object_n_clip(o))
     return mesh_intersect(o, r, tmin, tmax, out);
   hit cand[SHAPE_MAX_HITS], all[SHAPE_MAX_HITS];
-  mesh_walk w = {.d = d, .tmin = near_limit(r, tmin), .out = cand};
+  mesh_walk w = {
+      .d = d, .tmin = near_limit(r, tmin), .out = cand, .ready = true};
   w.max = nearest_only || max > SHAPE_MAX_HITS ? SHAPE_MAX_HITS : max;
   tri_ray_setup(&w.tr, r);
   bvh_traverse(d->nodes, r, w.tmin, tmax, leaf_crossings, &w);
@@ -176,7 +301,7 @@ static bool mesh_inside(const object *o, vec3 p) {
   const mesh_data *d = ((const mesh *)o->shape)->d;
   if (!d->solid || !d->n_tris) return false;
   ray r = {p, o->trans ? xform_inv_dir(o->trans, d->inside) : d->inside};
-  mesh_walk w = {.d = d, .tmin = near_limit(&r, 0)};
+  mesh_walk w = {.d = d, .tmin = near_limit(&r, 0), .ready = true};
   tri_ray_setup(&w.tr, &r);
   bvh_traverse(d->nodes, &r, w.tmin, MESH_MAX_DISTANCE, leaf_crossings, &w);
   return w.crossings & 1;
@@ -682,7 +807,9 @@ static void *keep(arena *a, void *p, size_t size) {
 static void take_arrays(arena *a, mesh_data *d, mesh_build *b) {
   d->n_verts = b->n_v, d->n_normals = b->n_n, d->n_uv = b->n_uv;
   d->n_tris = b->n_f, d->n_tex = b->n_tex;
-  d->v = keep(a, b->v, (size_t)b->n_v * sizeof *b->v);
+  /* one float more: the four-lane leaf test loads a vertex as four */
+  d->v = keep(a, b->v, (size_t)b->n_v * sizeof *b->v + sizeof(float));
+  if (d->v) d->v[b->n_v][0] = 0;
   d->n = keep(a, b->n, (size_t)b->n_n * sizeof *b->n);
   d->uv = keep(a, b->uv, (size_t)b->n_uv * sizeof *b->uv);
   d->tri = keep(a, b->f, (size_t)b->n_f * sizeof *b->f);

@@ -212,8 +212,7 @@ static void watertight_tie_rule_claims_once(void **state) {
  * rays from random points inside, a third go in random directions, a
  * third at random points of random edges and a third at vertices
  * (computed in floating point, so on the edge or vertex to rounding). */
-static void closed_mesh_has_no_leaks(void **state) {
-  (void)state;
+static void sphere_has_no_leaks(void) {
   test_mesh s = uv_sphere(48, 24);
   object *o = test_mesh_object(&mem, &s, false);
   xform t;
@@ -241,13 +240,21 @@ static void closed_mesh_has_no_leaks(void **state) {
   test_mesh_free(&s);
 }
 
+/* Both ways of testing a leaf (one triangle at a time; four in AVX
+ * lanes, where the processor has it) leak nowhere. */
+static void closed_mesh_has_no_leaks(void **state) {
+  (void)state;
+  for (int avx = 0; avx <= 1; avx++)
+    if (bvh4_set_avx(avx)) sphere_has_no_leaks();
+  bvh4_set_avx(-1);
+}
+
 /* The same on a cube whose faces are grids in the coordinate planes,
  * untransformed: half the rays run exactly along an axis through grid
  * vertices or along grid lines (so slab tests divide by zero and edge
  * functions are exactly zero), the rest go from random points inside to
  * exact vertices and edge points. */
-static void axis_aligned_mesh_has_no_leaks(void **state) {
-  (void)state;
+static void grid_cube_has_no_leaks(void) {
   const int n = 8;
   test_mesh s = grid_cube(n);
   object *o = test_mesh_object(&mem, &s, false);
@@ -287,6 +294,13 @@ static void axis_aligned_mesh_has_no_leaks(void **state) {
   }
   if (leaks) fail_msg("%d of 1000000 rays leaked (seed %u)", leaks, seed);
   test_mesh_free(&s);
+}
+
+static void axis_aligned_mesh_has_no_leaks(void **state) {
+  (void)state;
+  for (int avx = 0; avx <= 1; avx++)
+    if (bvh4_set_avx(avx)) grid_cube_has_no_leaks();
+  bvh4_set_avx(-1);
 }
 
 /* inside_vector: points well inside are inside, points well outside are
@@ -365,7 +379,8 @@ static void soup_matches_brute_force(int n, int rays, double size,
  * along the best of three. */
 static void mesh_hierarchy_matches_brute_force(void **state) {
   (void)state;
-  /* the wide walk's two ways of testing four boxes (SSE2 pairs, AVX) */
+  /* the wide walk's two ways of testing four boxes (SSE2 pairs, AVX),
+     each with its way of testing a leaf's triangles */
   for (int avx = 0; avx <= 1; avx++) {
     if (!bvh4_set_avx(avx)) continue; /* no AVX here */
     soup_matches_brute_force(400, 100000, 1.5, 4242);
