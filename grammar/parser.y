@@ -1071,7 +1071,11 @@ texture:
 ;
 
 texture_body:
-  texture_head texture_items  { $$ = ast_list_join($1, $2); }
+  texture_head texture_items
+    { if ($1.head && $2.head && $2.head->kind == AST_IDENT)
+        diag_error($2.head->loc, "a texture identifier can come only first in "
+                   "texture { } (or after uv_mapping)");
+      $$ = ast_list_join($1, $2); }
 ;
 
 texture_head:
@@ -1086,6 +1090,18 @@ texture_items:
   %empty                      { $$ = ast_list_empty(); }
 | texture_items texture_item  { $$ = ast_list_add($1, $2); }
 | texture_items texture_pattern { $$ = ast_list_join($1, $2); }
+/* texture { uv_mapping TEXTURE_ID ... }, which POV-Ray takes: the
+   identifier's texture, uv-mapped */
+| texture_items K_UV_MAPPING TEXTURE_ID
+    { ast *id = ast_new(L, AST_IDENT, @3, 1, V1($3), L1(@3));
+      if ($1.head) {
+        diag_error(@3, "a texture identifier can come only first in "
+                   "texture { } (or after uv_mapping)");
+        $$ = $1;
+      } else {
+        $$ = ast_list_add(
+            ast_list_one(ast_new(L, K_UV_MAPPING, @2, 0, NULL, NULL)), id);
+      } }
 ;
 
 texture_item:

@@ -89,13 +89,15 @@ static value promote_pair(const value *a, const value *b, double *x,
   return r;
 }
 
+/* POV-Ray's comparisons: = and != with its tolerance, < and > exact,
+ * <= and >= as < or =, > or = (so 1 + 0.99e-10 <= 1). */
 static double compare(int op, double a, double b) {
   switch (op) {
   case '<': return a < b;
-  case LE: return a <= b;
+  case LE: return expr_at_most(a, b);
   case '=': return fabs(a - b) < EXPR_EPSILON;
   case NE: return fabs(a - b) >= EXPR_EPSILON;
-  case GE: return a >= b;
+  case GE: return expr_at_most(b, a);
   case '>': return a > b;
   }
   return 0;

@@ -5,6 +5,9 @@
 #ifndef SCRY_LANG_EXPR_H
 #define SCRY_LANG_EXPR_H
 
+#include <math.h>
+#include <stdbool.h>
+
 #include "lang/ast.h"
 #include "lang/diag.h"
 #include "lang/value.h"
@@ -14,6 +17,12 @@ struct lang;
 /* Two floats are equal for POV-Ray when they differ by less than this
  * (reference 3.3.1.5.3); the same value decides "false" for logic. */
 #define EXPR_EPSILON 1e-10
+
+/* a <= b as POV-Ray decides it: a < b or a = b (within EXPR_EPSILON), so
+ * that a loop stepping by a rounded 1/n reaches its last value. */
+static inline bool expr_at_most(double a, double b) {
+  return a < b || fabs(a - b) < EXPR_EPSILON;
+}
 
 value expr_binary(struct lang *L, int op, value a, value b, srcloc at);
 value expr_unary(struct lang *L, int op, value a, srcloc at);

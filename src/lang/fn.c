@@ -7,10 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Two floats are equal in a function when closer than this (POV-Ray's
- * EPSILON, as for float expressions). */
-#define FN_EPSILON 1e-10
-
 static const double DEG = 3.14159265358979323846 / 180.0;
 
 fn_node *fn_node_const(arena *a, double d, srcloc at) {
@@ -270,12 +266,14 @@ static double eval_op(fn_op op, int a, const double *v, int n) {
   case FN_DIV: return v[0] / v[1];
   case FN_LT: return v[0] < v[1];
   case FN_LE: return v[0] <= v[1];
-  case FN_EQ: return fabs(v[0] - v[1]) < FN_EPSILON;
-  case FN_NE: return fabs(v[0] - v[1]) >= FN_EPSILON;
+  /* unlike float expressions, POV-Ray's functions compare exactly, and
+     any value but zero is true: (1 + 1e-11 = 1) is 0, (1e-11 & 1) is 1 */
+  case FN_EQ: return v[0] == v[1];
+  case FN_NE: return v[0] != v[1];
   case FN_GE: return v[0] >= v[1];
   case FN_GT: return v[0] > v[1];
-  case FN_AND: return fabs(v[0]) >= FN_EPSILON && fabs(v[1]) >= FN_EPSILON;
-  case FN_OR: return fabs(v[0]) >= FN_EPSILON || fabs(v[1]) >= FN_EPSILON;
+  case FN_AND: return v[0] != 0 && v[1] != 0;
+  case FN_OR: return v[0] != 0 || v[1] != 0;
   case FN_MATH1: return fn_math1((fn_math)a, v[0]);
   case FN_MATH2: return fn_math2((fn_math)a, v[0], v[1]);
   case FN_MIN:

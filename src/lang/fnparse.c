@@ -46,8 +46,13 @@ fn_node *fnp_keyword(lang *L, int keyword, srcloc at) {
   int slot = keyword_slot(keyword);
   int index = c ? c->kw_param[slot] : -1;
   if (index < 0) {
-    diag_error(at, "%s is not a parameter of this function",
-               lex_keyword_name(keyword));
+    /* POV-Ray reads an x, y, z, u or v the function does not take as 0 */
+    if (c && slot < 5)
+      diag_warning(at, "%s is not a parameter of this function: it is 0 here",
+                   lex_keyword_name(keyword));
+    else
+      diag_error(at, "%s is not a parameter of this function",
+                 lex_keyword_name(keyword));
     return fn_node_const(&L->ast_mem, 0, at);
   }
   return fn_node_local(&L->ast_mem, index, at);

@@ -394,8 +394,10 @@ static void do_while(lang *L, srcloc at) {
   c->redo = redo;
 }
 
+/* (with POV-Ray's tolerance: #for (I, 0, 1, 1/100) runs 101 times, its
+ * last I a rounding above 1) */
 static bool for_continues(const cond *c, double v) {
-  return c->step > 0 ? v <= c->end : v >= c->end;
+  return c->step > 0 ? expr_at_most(v, c->end) : expr_at_most(c->end, v);
 }
 
 /* #for (IDENT, START, END [, STEP]) */
@@ -636,12 +638,13 @@ static bool array_index(lang *L, const varray *a, sym_id name, srcloc at,
   return true;
 }
 
-/* After a declared string or block, an optional ';', which may follow
- * the call of a macro that gave the value: the frames that the value
- * used up (the macro's body) are left first.  frames: how many frames
- * there were when the declaration began. */
-static void skip_optional_semicolon(lang *L, const value *v, int frames) {
-  if (value_is_numeric(v)) return;
+/* After a declared string or block, an optional ';'; after a number, a
+ * vector or a colour, whose ';' the grammar took, one more (POV-Ray reads
+ * #declare A = 1;; and so #local P = M(); for a macro whose body is
+ * "expression;").  It may follow the call of a macro that gave the value:
+ * the frames that the value used up (the macro's body) are left first.
+ * frames: how many frames there were when the declaration began. */
+static void skip_optional_semicolon(lang *L, int frames) {
   while (L->src.n_frames > frames && top(L)->pos >= top(L)->end) pop_frame(L);
   /* a declaration that ends a macro's body: its ';' may follow the call
      (POV-Lab writes M(Name); for a macro that declares Name), as the
@@ -687,7 +690,7 @@ static void declare_element(lang *L, sym_id s, srcloc nat) {
   int frame = L->src.n_frames;
   if (!nested_value(L, START_DECL, &v, NULL)) return;
   if (!declare_layers(L, &v, frame)) return;
-  skip_optional_semicolon(L, &v, frame);
+  skip_optional_semicolon(L, frame);
   if (v.kind == VAL_NONE) return;
   /* POV-Ray's arrays hold one kind of value: the first one stored */
   for (size_t i = 0; i < a->n; i++) {
@@ -750,7 +753,7 @@ static void do_declare(lang *L, bool local, srcloc at) {
   L->declaring_nesting = outer_nesting;
   if (!got) return;
   if (!declare_layers(L, &v, frame)) return;
-  skip_optional_semicolon(L, &v, frame);
+  skip_optional_semicolon(L, frame);
   if (v.kind == VAL_NONE) return;
   if (local)
     sym_local_at(s, v, nat, level);
