@@ -71,7 +71,7 @@ libscry_a_SOURCES = \
 	src/image/image.c src/image/image.h src/image/png.c src/image/png.h \
 	src/image/compare.c src/image/compare.h \
 	src/cli/options.c src/cli/options.h \
-	src/texture/noise.c src/texture/noise.h src/texture/wave_centres.c src/texture/pattern.c \
+	src/texture/noise.c src/texture/noise.h src/texture/noise_table.c src/texture/pattern.c \
 	src/texture/pattern.h src/texture/warp.c src/texture/warp.h \
 	src/texture/map.c src/texture/material.h src/texture/pigment.c \
 	src/texture/pigment.h src/texture/normal.c src/texture/normal.h \
@@ -182,7 +182,7 @@ AM_TESTS_ENVIRONMENT = \
 	SCRY_INCLUDE_DIR=$(abs_top_srcdir)/include-scenes; export SCRY SCRY_COMPARE SCRY_SPECKLE \
 	SCRY_TEST_OUT SCRY_SRCDIR SCRY_INCLUDE_DIR;
 
-EXTRA_DIST += tests/lang.tap tests/scenes.tap tests/templates.tap tests/cli.tap tests/regen-refs tests/tools/wave-centres.sh tests/lang-vs-povray \
+EXTRA_DIST += tests/lang.tap tests/scenes.tap tests/templates.tap tests/cli.tap tests/regen-refs tests/tools/noise-table.sh tests/lang-vs-povray \
 	tests/includes.tap tests/includes.expected tests/speckle.tap \
 	tests/library.tap tests/library.missing tests/library-names.awk \
 	tests/library-values.pov tests/library-textures.pov \

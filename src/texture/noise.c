@@ -1,81 +1,81 @@
-/* Solid noise (Perlin 1985/1989 style lattice noise) with the structure
- * and calibration of POV-Ray 3.7's, and scry's own random numbers.
+/* Solid noise (Perlin 1985/1989 style lattice noise) as POV-Ray 3.7
+ * computes it, to the same bits.
  *
- * Structure (as POV-Ray's): at each corner of the unit lattice cell
- * around p sits a "wavelet": a constant c plus a gradient g, evaluated at
- * the offset d = p - corner as c + g.d.  The eight wavelets are blended
- * with the weights s(t) = t^2 (3 - 2t) of the fractions of p's
- * coordinates.  A corner's c and g are four consecutive entries of a
- * table of random numbers, starting at an index hashed from the corner.
- * The vector noise takes its three components from three such groups.
+ * At each corner of the unit lattice cell around p sits a "wavelet": a
+ * constant c plus a gradient g, evaluated at the offset d = p - corner as
+ * c + g.d.  The eight wavelets are blended with the weights
+ * s(t) = t^2 (3 - 2t) of the fractions of p's coordinates.  A corner's c
+ * and g are four consecutive entries of a table of 267 numbers (c is half
+ * the first), starting at an entry picked by hashing the corner; the
+ * vector noise takes its three components from the entries 0, 4 and 8
+ * further on.
  *
- * The table and the hash are scry's: a splitmix64 stream fills the table,
- * a 32-bit integer mix hashes the corner.  The raw noise is then moved
- * onto POV-Ray's raw distribution (its mean and spread, measured over
- * millions of points, see RAW_* below) before each generator's range
- * correction, so that colour maps written for POV-Ray's noise land on
- * the same share of the pattern. */
+ * The facts, all POV-Ray's:
+ * - the lattice cell of x is (int)x, or for negative x (int)(x - (1 -
+ *   1e-10)), so a point within 1e-10 below an integer counts as on it;
+ *   that cell, plus 10000, modulo 4096, is what the hash reads;
+ * - the hash is a permutation P of 0..4095 (read twice over, 8192
+ *   entries): the entry of corner (i, j, k) is P[P[P[i] ^ j] ^ k] mod 256;
+ * - P is the identity shuffled from its end: for i from 4095 down to 0,
+ *   i swaps with the place given by POV-Ray's linear congruential
+ *   generator (started at 0) modulo 4096;
+ * - the table's numbers are measured from POV-Ray itself
+ *   (tests/tools/noise-table.sh makes noise_table.c);
+ * - the eight corners are summed in POV-Ray's order, each wavelet as
+ *   weight * (c + g.x dx + g.y dy + g.z dz) added left to right, so the
+ *   sums round as POV-Ray's do. */
 #include "texture/noise.h"
 
 #include <math.h>
 #include <stdbool.h>
 
-/* 256 starting indices, each reading up to 11 entries on (vector noise:
- * components at +0, +4 and +8, each four entries long). */
-#define TABLE_SIZE   267
-#define TABLE_STARTS 256
+#define HASH_SIZE 4096
+/* the lattice cells' offset: POV-Ray's MINX */
+#define LATTICE_OFFSET 10000
+/* points this close below an integer count as on it */
+#define LATTICE_EPSILON 1e-10
 
-static double table[TABLE_SIZE];
+static uint16_t perm[2 * HASH_SIZE];
 static bool ready;
-
-/* POV-Ray's raw noise (before its generators' corrections) has mean
- * -0.0191481 and standard deviation 0.256828 over space (the figures
- * POV-Ray's noise code gives for its table).  Ours, measured over 4
- * million points (tests/unit/test_noise.c checks them again), is moved
- * onto those by an affine map. */
-#define POV_RAW_MEAN -0.0191481
-#define POV_RAW_SD   0.256828
-#define RAW_MEAN     -0.01903
-#define RAW_SD       0.25343
 
 /* Generator 2's correction maps POV-Ray's raw range [-1.05242, 0.988997]
  * onto [0, 1]; generator 1 adds 0.5; both clip.  (POV-Ray's values.) */
 #define RANGE_LOW   1.05242
 #define RANGE_SCALE 0.48985582
 
-static uint64_t splitmix64(uint64_t *state) {
-  uint64_t z = (*state += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+/* POV-Ray's linear congruential generator: the next state and its 15-bit
+ * number. */
+static unsigned lcg_next(uint32_t *state) {
+  *state = *state * 1812433253U + 12345U;
+  return (*state >> 16) & 0x7FFF;
 }
 
-/* Uniform in [-1, 1). */
-static double signed_unit(uint64_t *state) {
-  return (double)(splitmix64(state) >> 11) / 4503599627370496.0 - 1.0;
-}
-
-/* The wave centres: POV-Ray's own, the unit vectors of its vector noise at
- * <i, 0, 0>, measured (wave_centres.c) and divided by their length once.
- * Their frequencies come from POV-Ray's linear congruential sequence,
- * started where POV-Ray starts it.  Both match POV-Ray exactly, so ripples
- * and waves are the same pixel for pixel although the noise is not. */
 static vec3 wave_centre[NOISE_WAVES_MAX];
 
-static void wave_centres_init(void) {
-  for (int i = 0; i < NOISE_WAVES_MAX; i++) {
-    const double *c = noise_pov_wave_centres[i];
-    double l = sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-    wave_centre[i] = v3(c[0] / l, c[1] / l, c[2] / l);
+static void perm_init(void) {
+  for (int i = 0; i < HASH_SIZE; i++) perm[i] = (uint16_t)i;
+  uint32_t state = 0;
+  for (int i = HASH_SIZE - 1; i >= 0; i--) {
+    int j = (int)(lcg_next(&state) % HASH_SIZE);
+    uint16_t t = perm[i];
+    perm[i] = perm[j];
+    perm[j] = t;
   }
+  for (int i = 0; i < HASH_SIZE; i++) perm[HASH_SIZE + i] = perm[i];
 }
+
+static void solid_init(void);
+static void cell_rands_init(void);
 
 void noise_init(void) {
   if (ready) return;
-  uint64_t s = 0x5C7E5C7E2024ULL;
-  for (int i = 0; i < TABLE_SIZE; i++) table[i] = signed_unit(&s);
-  wave_centres_init();
+  perm_init();
+  solid_init();
+  cell_rands_init();
   ready = true;
+  /* the wave centres: the vector noise at <i, 0, 0>, made unit vectors */
+  for (int i = 0; i < NOISE_WAVES_MAX; i++)
+    wave_centre[i] = v3_norm(noise_vector(v3(i, 0, 0)));
 }
 
 static uint32_t mix32(uint32_t h) {
@@ -97,36 +97,68 @@ static double scurve(double t) {
   return t * t * (3.0 - 2.0 * t);
 }
 
-/* The lattice cell of p and the blend weights of its eight corners. */
+/* The lattice cell of one coordinate: *cell as the hash reads it (0..4095),
+ * the return value the fraction (in [0, 1), or just below 0 within the
+ * epsilon).  Far out, where the cell does not fit an int, the fraction is
+ * 0 (POV-Ray's conversion is undefined there). */
+static double lattice(double x, int *cell) {
+  if (!(x > -2e9 && x < 2e9)) {
+    *cell = 0;
+    return 0;
+  }
+  int t = x >= 0 ? (int)x : (int)(x - (1 - LATTICE_EPSILON));
+  *cell = (t + LATTICE_OFFSET) & (HASH_SIZE - 1);
+  return x - t;
+}
+
+/* The table entry of corner (i, j, k) of the hash's lattice (each 0..4096). */
+static inline int entry(int i, int j, int k) {
+  return perm[perm[perm[i] ^ j] ^ k] & 0xFF;
+}
+
+int noise_lattice_entry(int x, int y, int z) {
+  noise_init();
+  int i, j, k;
+  lattice(x, &i), lattice(y, &j), lattice(z, &k);
+  return entry(i, j, k);
+}
+
+/* The lattice cell of p, its fractions and the blend weights. */
 typedef struct cell {
-  uint32_t ix, iy, iz; /* the lattice point, modulo 2^32 as the hash reads it */
-  double fx, fy, fz;   /* fractions, 0..1 */
-  double w[8];         /* corner (i&1, i>>1&1, i>>2&1) */
+  int ix, iy, iz;
+  double fx, fy, fz;
+  double sx, sy, sz, tx, ty, tz;
 } cell;
 
-/* A lattice coordinate modulo 2^32, also far out (and for NaN or an
- * infinity, 0), where converting it to an int would be undefined. */
-static uint32_t lattice(double f) {
-  if (f >= -2147483648.0 && f < 2147483648.0) return (uint32_t)(int32_t)f;
-  if (!isfinite(f)) return 0;
-  double m = fmod(f, 4294967296.0);
-  return (uint32_t)(m < 0 ? m + 4294967296.0 : m);
-}
-
 static void locate(vec3 p, cell *c) {
-  double x = floor(p.x), y = floor(p.y), z = floor(p.z);
-  c->ix = lattice(x), c->iy = lattice(y), c->iz = lattice(z);
-  c->fx = p.x - x, c->fy = p.y - y, c->fz = p.z - z;
-  double sx = scurve(c->fx), sy = scurve(c->fy), sz = scurve(c->fz);
-  for (int i = 0; i < 8; i++)
-    c->w[i] =
-        (i & 1 ? sx : 1 - sx) * (i & 2 ? sy : 1 - sy) * (i & 4 ? sz : 1 - sz);
+  c->fx = lattice(p.x, &c->ix);
+  c->fy = lattice(p.y, &c->iy);
+  c->fz = lattice(p.z, &c->iz);
+  c->sx = scurve(c->fx), c->sy = scurve(c->fy), c->sz = scurve(c->fz);
+  c->tx = 1 - c->sx, c->ty = 1 - c->sy, c->tz = 1 - c->sz;
 }
 
-/* One wavelet at a corner: half the first entry plus the next three as a
- * gradient, at offset d. */
-static double wavelet(const double *e, double dx, double dy, double dz) {
-  return 0.5 * e[0] + e[1] * dx + e[2] * dy + e[3] * dz;
+/* One wavelet at a corner, with its weight w: table entries e on. */
+static inline double wavelet(int e, double w, double dx, double dy, double dz) {
+  const double *r = noise_pov_table + e;
+  return w * (r[0] * 0.5 + r[1] * dx + r[2] * dy + r[3] * dz);
+}
+
+/* The eight corners in the order POV-Ray sums them for the scalar noise
+ * (bits: 1 x, 2 y, 4 z). */
+static const int scalar_order[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+/* ... and for the vector noise */
+static const int vector_order[8] = {0, 1, 3, 2, 6, 7, 5, 4};
+
+/* corner n's table entry, weight and offsets */
+static inline int corner(const cell *c, int n, double *w, double d[3]) {
+  int cx = n & 1, cy = n >> 1 & 1, cz = n >> 2 & 1;
+  double wxy = (cx ? c->sx : c->tx) * (cy ? c->sy : c->ty);
+  *w = wxy * (cz ? c->sz : c->tz);
+  d[0] = cx ? c->fx - 1 : c->fx;
+  d[1] = cy ? c->fy - 1 : c->fy;
+  d[2] = cz ? c->fz - 1 : c->fz;
+  return entry(c->ix + cx, c->iy + cy, c->iz + cz);
 }
 
 static double raw_noise(vec3 p) {
@@ -134,41 +166,100 @@ static double raw_noise(vec3 p) {
   locate(p, &c);
   double sum = 0;
   for (int i = 0; i < 8; i++) {
-    int cx = i & 1, cy = (i >> 1) & 1, cz = (i >> 2) & 1;
-    const double *e = table + hash3(c.ix + (uint32_t)cx, c.iy + (uint32_t)cy,
-                                    c.iz + (uint32_t)cz) %
-                                  TABLE_STARTS;
-    sum += c.w[i] * wavelet(e, c.fx - cx, c.fy - cy, c.fz - cz);
+    double w, d[3];
+    int e = corner(&c, scalar_order[i], &w, d);
+    double v = wavelet(e, w, d[0], d[1], d[2]);
+    sum = i ? sum + v : v;
   }
-  return (sum - RAW_MEAN) * (POV_RAW_SD / RAW_SD) + POV_RAW_MEAN;
+  return sum;
 }
 
 static double clip01(double v) {
   return v < 0 ? 0 : v > 1 ? 1 : v;
 }
 
-/* Generator 3: Perlin's gradient noise with unit gradients, scaled and
- * offset as POV-Ray scales its own (0.5 (1.59 n + 0.985)). */
-static vec3 unit_gradient(uint32_t h) {
-  uint64_t s = h;
-  for (;;) {
-    vec3 g = v3(signed_unit(&s), signed_unit(&s), signed_unit(&s));
-    double l = v3_dot(g, g);
-    if (l > 1e-5 && l <= 1) return v3_scale(g, 1 / sqrt(l));
+/* Generator 3: Perlin's gradient noise, POV-Ray's: 2048 unit gradients
+ * (components from POV-Ray's generator started at 1, (n mod 4096 - 2048)
+ * / 2048, kept when their squared length is in [1e-5, 1]) and a
+ * permutation of them (the identity, its entries 2048, 2046, ... 2 each
+ * swapped with the place the generator gives modulo 2048), both read
+ * twice over; coordinates are moved by 10000000.023157213 before their
+ * cell is taken; the blend is linear interpolation by the s-curve of the
+ * fractions; the result is 0.5 (1.59 n + 0.985), clipped. */
+#define SOLID_N        2048
+#define SOLID_ROLLOVER 10000000.023157213
+
+static int solid_perm[2 * (SOLID_N + 1)];
+static vec3 solid_grad[2 * (SOLID_N + 1)];
+
+static void solid_init(void) {
+  uint32_t state = 1;
+  for (int i = 0; i < SOLID_N; i++) {
+    double g[3], l;
+    do {
+      for (int k = 0; k < 3; k++)
+        g[k] = (double)((int)(lcg_next(&state) % (2 * SOLID_N)) - SOLID_N) /
+               SOLID_N;
+      l = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+    } while (l > 1.0 || l < 1.0e-5);
+    double n = sqrt(l);
+    solid_grad[i] = v3(g[0] / n, g[1] / n, g[2] / n);
+  }
+  for (int i = 0; i < SOLID_N; i++) solid_perm[i] = i;
+  solid_perm[SOLID_N] = 0;
+  for (int i = SOLID_N; i > 0; i -= 2) {
+    int k = solid_perm[i];
+    int j = (int)(lcg_next(&state) % SOLID_N);
+    solid_perm[i] = solid_perm[j];
+    solid_perm[j] = k;
+  }
+  for (int i = 0; i < SOLID_N + 2; i++) {
+    solid_perm[SOLID_N + i] = solid_perm[i];
+    solid_grad[SOLID_N + i] = solid_grad[i];
   }
 }
 
+/* one coordinate's two cells and offsets */
+static void solid_setup(double x, int *b0, int *b1, double *r0, double *r1) {
+  double t = x + SOLID_ROLLOVER;
+  double f = floor(t);
+  int it = f > -2e9 && f < 2e9 ? (int)f : 0;
+  *b0 = it & (SOLID_N - 1);
+  *b1 = (*b0 + 1) & (SOLID_N - 1);
+  *r0 = t - it;
+  *r1 = *r0 - 1.0;
+}
+
+static inline double lerp(double t, double a, double b) {
+  return a + t * (b - a);
+}
+
+static inline double solid_at(int g, double rx, double ry, double rz) {
+  vec3 q = solid_grad[g];
+  return rx * q.x + ry * q.y + rz * q.z;
+}
+
 static double perlin_noise(vec3 p) {
-  cell c;
-  locate(p, &c);
-  double sum = 0;
-  for (int i = 0; i < 8; i++) {
-    int cx = i & 1, cy = (i >> 1) & 1, cz = (i >> 2) & 1;
-    vec3 g = unit_gradient(
-        hash3(c.ix + (uint32_t)cx, c.iy + (uint32_t)cy, c.iz + (uint32_t)cz));
-    sum += c.w[i] * v3_dot(g, v3(c.fx - cx, c.fy - cy, c.fz - cz));
-  }
-  return clip01(0.5 * (1.59 * sum + 0.985));
+  int bx0, bx1, by0, by1, bz0, bz1;
+  double rx0, rx1, ry0, ry1, rz0, rz1;
+  solid_setup(p.x, &bx0, &bx1, &rx0, &rx1);
+  solid_setup(p.y, &by0, &by1, &ry0, &ry1);
+  solid_setup(p.z, &bz0, &bz1, &rz0, &rz1);
+  int i = solid_perm[bx0], j = solid_perm[bx1];
+  int b00 = solid_perm[i + by0], b10 = solid_perm[j + by0];
+  int b01 = solid_perm[i + by1], b11 = solid_perm[j + by1];
+  double sx = scurve(rx0), sy = scurve(ry0), sz = scurve(rz0);
+  double a = lerp(sx, solid_at(b00 + bz0, rx0, ry0, rz0),
+                  solid_at(b10 + bz0, rx1, ry0, rz0));
+  double b = lerp(sx, solid_at(b01 + bz0, rx0, ry1, rz0),
+                  solid_at(b11 + bz0, rx1, ry1, rz0));
+  double c = lerp(sy, a, b);
+  a = lerp(sx, solid_at(b00 + bz1, rx0, ry0, rz1),
+           solid_at(b10 + bz1, rx1, ry0, rz1));
+  b = lerp(sx, solid_at(b01 + bz1, rx0, ry1, rz1),
+           solid_at(b11 + bz1, rx1, ry1, rz1));
+  double d = lerp(sy, a, b);
+  return clip01(0.5 * (1.59 * lerp(sz, c, d) + 0.985));
 }
 
 double noise_value(vec3 p, int generator) {
@@ -185,15 +276,14 @@ vec3 noise_vector(vec3 p) {
   locate(p, &c);
   double r[3] = {0, 0, 0};
   for (int i = 0; i < 8; i++) {
-    int cx = i & 1, cy = (i >> 1) & 1, cz = (i >> 2) & 1;
-    const double *e = table + hash3(c.ix + (uint32_t)cx, c.iy + (uint32_t)cy,
-                                    c.iz + (uint32_t)cz) %
-                                  TABLE_STARTS;
-    for (int k = 0; k < 3; k++)
-      r[k] += c.w[i] * wavelet(e + 4 * k, c.fx - cx, c.fy - cy, c.fz - cz);
+    double w, d[3];
+    int e = corner(&c, vector_order[i], &w, d);
+    for (int k = 0; k < 3; k++) {
+      double v = wavelet(e + 4 * k, w, d[0], d[1], d[2]);
+      r[k] = i ? r[k] + v : v;
+    }
   }
-  double k = POV_RAW_SD / RAW_SD;
-  return v3(r[0] * k, r[1] * k, r[2] * k);
+  return v3(r[0], r[1], r[2]);
 }
 
 /* Generators 2 and 3 stretch each octave's noise to 2n - 0.5, the first
@@ -227,6 +317,53 @@ vec3 noise_dturbulence(vec3 p, const turb_params *t) {
   return r;
 }
 
+/* The random numbers of the cell patterns: POV-Ray's sequence of them is
+ * the Mersenne Twister MT19937 (Matsumoto and Nishimura 1998) from its
+ * standard seed 5489, each 32-bit output over 2^32; a cell reads the
+ * entries from its hash on.  (Checked against POV-Ray's cells pattern.) */
+#define CELL_RANDS (HASH_SIZE + 2)
+static double cell_rand[CELL_RANDS];
+
+static void cell_rands_init(void) {
+  uint32_t mt[624];
+  mt[0] = 5489U;
+  for (int i = 1; i < 624; i++)
+    mt[i] = 1812433253U * (mt[i - 1] ^ (mt[i - 1] >> 30)) + (uint32_t)i;
+  int next = 624;
+  for (int n = 0; n < CELL_RANDS; n++) {
+    if (next == 624) {
+      for (int k = 0; k < 624; k++) {
+        uint32_t y = (mt[k] & 0x80000000U) | (mt[(k + 1) % 624] & 0x7FFFFFFFU);
+        mt[k] = mt[(k + 397) % 624] ^ (y >> 1) ^ (y & 1 ? 0x9908B0DFU : 0);
+      }
+      next = 0;
+    }
+    uint32_t y = mt[next++];
+    y ^= y >> 11;
+    y ^= (y << 7) & 0x9D2C5680U;
+    y ^= (y << 15) & 0xEFC60000U;
+    y ^= y >> 18;
+    cell_rand[n] = y / 4294967296.0;
+  }
+}
+
+/* POV-Ray's hash of an integer cell, 0..4095 */
+static inline int cell_hash(int x, int y, int z) {
+  return perm[perm[perm[x & (HASH_SIZE - 1)] ^ (y & (HASH_SIZE - 1))] ^
+              (z & (HASH_SIZE - 1))];
+}
+
+double noise_cell_value(int ix, int iy, int iz) {
+  noise_init();
+  return cell_rand[cell_hash(ix, iy, iz)];
+}
+
+vec3 noise_cell_nucleus(int ix, int iy, int iz) {
+  noise_init();
+  const double *r = cell_rand + cell_hash(ix, iy, iz);
+  return v3(ix + r[0], iy + r[1], iz + r[2]);
+}
+
 double noise_cell_random(int ix, int iy, int iz, int k) {
   uint32_t h = mix32(hash3((uint32_t)ix, (uint32_t)iy, (uint32_t)iz) ^
                      (uint32_t)(k + 1) * 0x9E3779B9U);
@@ -251,7 +388,8 @@ vec3 noise_wave_source(int i) {
 }
 
 double noise_wave_frequency(int i) {
-  uint32_t r = (uint32_t)-560851967;
-  for (int k = 0; k <= i; k++) r = r * 1812433253U + 12345U;
-  return (double)((r >> 16) & 0x7FFF) * 0.000030518509476 + 0.01;
+  uint32_t state = (uint32_t)-560851967;
+  unsigned r = 0;
+  for (int k = 0; k <= i; k++) r = lcg_next(&state);
+  return (double)r * 0.000030518509476 + 0.01;
 }

@@ -1,12 +1,11 @@
-/* Solid noise and turbulence with the behaviour of POV-Ray 3.7's: the same
- * lattice (one feature per unit), the same blend between lattice points,
- * the same range after each noise generator's correction, the same
- * octave sums (turbulence: octaves, omega, lambda).  The random numbers
- * at the lattice points are scry's own (a hash of the lattice point into
- * a table of our own making), so noise patterns look the same in
- * character as POV-Ray's but are not the same pixel for pixel.  The
- * wave centres of ripples and waves are the exception: they are
- * POV-Ray's, measured (wave_centres.c), so those two patterns match.
+/* Solid noise and turbulence as POV-Ray 3.7 computes them, to the same
+ * bits: its lattice, hash, table of random numbers (measured from POV-Ray,
+ * noise_table.c), blend and order of sums, its three generators, and its
+ * octave sums (turbulence: octaves, omega, lambda).  The wave centres of
+ * ripples and waves are POV-Ray's too: its vector noise at <i, 0, 0>.
+ * The random numbers of cells, crackle and facets are POV-Ray's too
+ * (noise_cell_value, noise_cell_nucleus); black_hole's uncertainty
+ * (noise_cell_random) is scry's own.
  *
  * All functions are pure and thread-safe; noise_init() fills the tables
  * once and is called by the first user (it is cheap). */
@@ -54,10 +53,15 @@ double noise_turbulence(vec3 p, const turb_params *t, int generator);
 /* Vector turbulence (DTurbulence), the displacement of turbulence. */
 vec3 noise_dturbulence(vec3 p, const turb_params *t);
 
-/* A pseudo-random number in [0, 1) for an integer lattice cell, the same
- * for every point of the cell (cells, crackle, facets). k picks one of
- * several independent numbers per cell. */
+/* A pseudo-random number in [0, 1) of scry's own for an integer lattice
+ * cell (black_hole's uncertainty); k picks one of several independent
+ * numbers per cell. */
 double noise_cell_random(int ix, int iy, int iz, int k);
+/* POV-Ray's random numbers of the cell patterns: the value of integer
+ * cell <ix, iy, iz> (cells), and its nucleus, a point in it (crackle,
+ * facets). */
+double noise_cell_value(int ix, int iy, int iz);
+vec3 noise_cell_nucleus(int ix, int iy, int iz);
 
 /* POV-Ray's wave shapes, used by the wave forms and several patterns:
  * cycloidal(v) is sin(2 pi v) computed on v's fraction, quantised as
@@ -72,8 +76,13 @@ double noise_triangle_wave(double v);
 #define NOISE_WAVES_DEFAULT 10
 #define NOISE_WAVES_MAX     256
 vec3 noise_wave_source(int i);
-/* POV-Ray's measured centres before normalising (wave_centres.c) */
-extern const double noise_pov_wave_centres[NOISE_WAVES_MAX][3];
 double noise_wave_frequency(int i);
+
+/* POV-Ray's table of 267 random numbers (noise_table.c, measured by
+ * tests/tools/noise-table.sh), and the entry of it that the lattice point
+ * <x, y, z> starts at (0..255), for that tool. */
+#define NOISE_TABLE_SIZE 267
+extern const double noise_pov_table[NOISE_TABLE_SIZE];
+int noise_lattice_entry(int x, int y, int z);
 
 #endif

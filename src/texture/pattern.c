@@ -333,15 +333,13 @@ static double wrinkles(vec3 p, int gen) {
 }
 
 static double cells(vec3 p) {
-  return noise_cell_random((int)floor(p.x + PAT_EPSILON),
-                           (int)floor(p.y + PAT_EPSILON),
-                           (int)floor(p.z + PAT_EPSILON), 0);
+  return noise_cell_value((int)floor(p.x + PAT_EPSILON),
+                          (int)floor(p.y + PAT_EPSILON),
+                          (int)floor(p.z + PAT_EPSILON));
 }
 
 vec3 pattern_cell_point(int ix, int iy, int iz) {
-  return v3(ix + noise_cell_random(ix, iy, iz, 1),
-            iy + noise_cell_random(ix, iy, iz, 2),
-            iz + noise_cell_random(ix, iy, iz, 3));
+  return noise_cell_nucleus(ix, iy, iz);
 }
 
 /* The distance of a difference vector in crackle's metric, before the

@@ -1,11 +1,7 @@
 // scry-test: +W240 +H180
-// scry-compare: --min-share 0 --stats 8 --stats-grid 1x1
 // Fog turbulence (a constant and a ground fog): the fogged width thinned
-// by the turbulence at the middle of each path, as POV-Ray does; a noise
-// effect, compared by the whole image's statistics.  Measured: means
-// within 3.1/255, spreads within 4.0/255; without the turbulence 10.6/255
-// and 9.3/255, which the check rejects.  (On the ground alone scry thins
-// about half as much as POV-Ray: not explained yet.)
+// by the turbulence at the middle of each path, as POV-Ray does, compared
+// pixel for pixel: scry's noise is POV-Ray's.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 1.5, -6> look_at <0, 0.5, 10> }

@@ -1,16 +1,9 @@
 // scry-test: +W320 +H240
-// scry-compare: --min-share 0 --stats 8 --stats-grid 4x3
 // Turbulence: marble and wood with turbulence (POV-Ray's classic,
 // applied after the warps), octaves, omega and lambda, warp { turbulence }
 // on a checker and a gradient, turbulence on a gradient, waves, and the
-// three noise generators.  NOISE PATTERNS: scry's noise has POV-Ray's
-// lattice, blend, range and octave sums but its own random numbers, so
-// the pixels are not POV-Ray's; the test compares the character: each
-// channel's mean and spread in each tile within 8/255 of POV-Ray's.
-// The waves tile is POV-Ray's pixel for pixel (tex-waves.pov).
-// Measured: per pixel 40.1% within 4/255, mean channel difference 30.8,
-// PSNR 13.0 dB; per tile, channel means within 2.7/255 and spreads
-// within 1.0/255.
+// three noise generators, compared pixel for pixel: scry's noise is
+// POV-Ray's (all three generators).
 #version 3.7;
 #include "tex-grid.inc"
 object { Tile pigment { marble turbulence 0.8 scale 0.15 } At(0, 0) }

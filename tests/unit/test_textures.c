@@ -410,6 +410,46 @@ static void test_noise_calibration(void **state) {
   near(sd, pov_sd, 0.005);
 }
 
+/* The noise is POV-Ray's: its values at these points are the ones
+ * POV-Ray 3.7 gives (function { pattern { bozo } } for the scalar noise,
+ * vturbulence(2, 0.5, 1, P) for the vector noise, printed with #debug to
+ * 12 digits). */
+static void test_noise_is_povrays(void **state) {
+  (void)state;
+  static const double want[3][7] = {
+      {0.3, 0.2, 0.1, 0.373438962488, -0.290075352368, -0.053512751717,
+       -0.394393213007},
+      {-1.7, 0.4, 2.5, 0.369780635856, -0.297543522558, -0.189086759792,
+       -0.348675604477},
+      {123.456, -78.9, 0.001, 0.468385449763, -0.096249978863, -0.085132224445,
+       0.329055269278},
+  };
+  for (int i = 0; i < 3; i++) {
+    vec3 p = v3(want[i][0], want[i][1], want[i][2]);
+    near(noise_value(p, NOISE_RANGE_CORRECTED), want[i][3], 1e-12);
+    vec3 d = noise_vector(p);
+    near(d.x, want[i][4], 1e-12);
+    near(d.y, want[i][5], 1e-12);
+    near(d.z, want[i][6], 1e-12);
+  }
+}
+
+/* cells and crackle draw POV-Ray's random numbers: the values of its
+ * pattern functions at these points (#debug, 12 digits). */
+static void test_cells_crackle_are_povrays(void **state) {
+  (void)state;
+  static const double want[3][5] = {
+      {0.3, 0.2, 0.1, 0.711818915326, 0.272295231906},
+      {-1.7, 0.4, 2.5, 0.964494853280, 0.027026189102},
+      {123.456, -78.9, 0.001, 0.193669965724, 0.282593079961},
+  };
+  pattern cells = pat(PAT_CELLS), crackle = pat(PAT_CRACKLE);
+  for (int i = 0; i < 3; i++) {
+    near(at(&cells, want[i][0], want[i][1], want[i][2]), want[i][3], 1e-12);
+    near(at(&crackle, want[i][0], want[i][1], want[i][2]), want[i][4], 1e-12);
+  }
+}
+
 /* Noise is continuous (the lattice blend has no steps) and the same at
  * the same point every time. */
 static void test_noise_smooth(void **state) {
@@ -446,6 +486,8 @@ int main(void) {
       cmocka_unit_test(test_colour_map_edge),
       cmocka_unit_test(test_default_maps),
       cmocka_unit_test(test_noise_calibration),
+      cmocka_unit_test(test_noise_is_povrays),
+      cmocka_unit_test(test_cells_crackle_are_povrays),
       cmocka_unit_test(test_noise_smooth),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
