@@ -27,6 +27,7 @@
 #include "texture/noise.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdbool.h>
 
 #define HASH_SIZE 4096
@@ -36,7 +37,6 @@
 #define LATTICE_EPSILON 1e-10
 
 static uint16_t perm[2 * HASH_SIZE];
-static bool ready;
 
 /* Generator 2's correction maps POV-Ray's raw range [-1.05242, 0.988997]
  * onto [0, 1]; generator 1 adds 0.5; both clip.  (POV-Ray's values.) */
@@ -66,16 +66,21 @@ static void perm_init(void) {
 
 static void solid_init(void);
 static void cell_rands_init(void);
+static vec3 vector_noise(vec3 p);
 
-void noise_init(void) {
-  if (ready) return;
+static void noise_setup(void) {
   perm_init();
   solid_init();
   cell_rands_init();
-  ready = true;
   /* the wave centres: the vector noise at <i, 0, 0>, made unit vectors */
   for (int i = 0; i < NOISE_WAVES_MAX; i++)
-    wave_centre[i] = v3_norm(noise_vector(v3(i, 0, 0)));
+    wave_centre[i] = v3_norm(vector_noise(v3(i, 0, 0)));
+}
+
+/* once, whichever thread asks first */
+void noise_init(void) {
+  static pthread_once_t once = PTHREAD_ONCE_INIT;
+  pthread_once(&once, noise_setup);
 }
 
 static uint32_t mix32(uint32_t h) {
@@ -270,8 +275,7 @@ double noise_value(vec3 p, int generator) {
   return clip01((raw + RANGE_LOW) * RANGE_SCALE);
 }
 
-vec3 noise_vector(vec3 p) {
-  noise_init();
+static vec3 vector_noise(vec3 p) {
   cell c;
   locate(p, &c);
   double r[3] = {0, 0, 0};
@@ -284,6 +288,11 @@ vec3 noise_vector(vec3 p) {
     }
   }
   return v3(r[0], r[1], r[2]);
+}
+
+vec3 noise_vector(vec3 p) {
+  noise_init();
+  return vector_noise(p);
 }
 
 /* Generators 2 and 3 stretch each octave's noise to 2n - 0.5, the first
