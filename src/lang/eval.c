@@ -1660,7 +1660,7 @@ static bool fill_array(lang *L, varray *a, int d, const ast *list, size_t *at) {
                    value_kind_name((value_kind)a->elem[0].kind));
         return false;
       }
-      a->elem[(*at)++] = it->v[0];
+      a->elem[(*at)++] = value_plain(it->v[0]);
     }
   }
   return true;

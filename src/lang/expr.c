@@ -151,8 +151,23 @@ static double apply(int op, double x, double y, srcloc at) {
 value expr_binary(lang *L, int op, value a, value b, srcloc at) {
   /* the common cases, two floats or two vectors of one size, without
      the promotion below (which gives the same components for them) */
-  if (a.kind == VAL_FLOAT && b.kind == VAL_FLOAT)
-    return value_float(apply(op, a.u.v[0], b.u.v[0], at));
+  if (a.kind == VAL_FLOAT && b.kind == VAL_FLOAT) {
+    value r = value_float(apply(op, a.u.v[0], b.u.v[0], at));
+    /* a vector's member first: the rest of its vector goes along, each
+       component with the float on the right (value_plain) */
+    if (a.dim > 1 && (op == '+' || op == '-' || op == '*' || op == '/')) {
+      r.dim = a.dim;
+      for (int i = 1; i < a.dim; i++) {
+        double x = a.u.v[i], y = b.u.v[0];
+        r.u.v[i] = op == '+'   ? x + y
+                   : op == '-' ? x - y
+                   : op == '*' ? x * y
+                   : y == 0    ? INFINITY
+                               : x / y;
+      }
+    }
+    return r;
+  }
   if (a.kind == VAL_VECTOR && b.kind == VAL_VECTOR && a.dim == b.dim) {
     value r = {.kind = VAL_VECTOR, .dim = a.dim};
     for (int i = 0; i < a.dim; i++)
@@ -183,7 +198,10 @@ value expr_unary(lang *L, int op, value a, srcloc at) {
     diag_error(at, "operator '%c' cannot take a %s", op, kind_name(&a));
     return value_float(0);
   }
-  for (int i = 0; i < dim_of(&a); i++) {
+  if (op == '!') a = value_plain(a);
+  /* (a vector's member negates the rest of its vector too) */
+  int n = a.kind == VAL_FLOAT && a.dim > 1 ? a.dim : dim_of(&a);
+  for (int i = 0; i < n; i++) {
     double v = a.u.v[i];
     a.u.v[i] = op == '-' ? -v : op == '!' ? !expr_truth(v) : v;
   }
@@ -224,7 +242,12 @@ value expr_member(lang *L, value a, int member, srcloc at) {
                lex_keyword_name(member));
     return value_float(0);
   }
-  return value_float(a.u.v[index]);
+  if (a.kind != VAL_VECTOR) return value_float(a.u.v[index]);
+  /* the float, with the vector it came from (value_plain) */
+  value r = a;
+  r.kind = VAL_FLOAT;
+  r.u.v[0] = a.u.v[index];
+  return r;
 }
 
 value expr_pack(lang *L, srcloc at, int n, const value *comps) {
@@ -692,7 +715,9 @@ static value call_string(lang *L, int fn, srcloc at, ast **argv, int argc) {
     if (n > 5) n = 5;
     const value *v = &argv[1]->v[0];
     double c[5] = {0};
-    if (v->kind == VAL_FLOAT)
+    if (v->kind == VAL_FLOAT && v->dim > 1) /* a vector's member first */
+      for (int i = 0; i < v->dim; i++) c[i] = v->u.v[i];
+    else if (v->kind == VAL_FLOAT)
       c[0] = v->u.v[0]; /* POV-Ray: a float fills the first component only */
     else                /* and a longer vector gives its first n */
       value_components(v, v->dim > n ? v->dim : n, c);

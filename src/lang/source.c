@@ -705,7 +705,7 @@ static void declare_element(lang *L, sym_id s, srcloc nat) {
     }
     break;
   }
-  a->elem[flat] = v;
+  a->elem[flat] = value_plain(v);
 }
 
 static void do_declare(lang *L, bool local, srcloc at) {

@@ -164,7 +164,8 @@ static bool numeric(int kind) {
 static bool same_value(const value *a, const value *b) {
   if (a->kind != b->kind || a->dim != b->dim) return false;
   if (numeric(a->kind)) {
-    int n = a->kind == VAL_FLOAT ? 1 : a->dim;
+    /* (a float from a vector's member carries the vector: value_plain) */
+    int n = a->dim > 1 ? a->dim : 1;
     return memcmp(a->u.v, b->u.v, (size_t)n * sizeof(double)) == 0;
   }
   if (a->kind == VAL_NONE) return true;

@@ -139,6 +139,7 @@ binding *sym_lookup(sym_id s) {
 }
 
 void sym_declare(sym_id s, value v, srcloc at) {
+  v = value_plain(v);
   ensure_level0();
   binding *b = sym_lookup(s);
   if (b) {
@@ -152,6 +153,7 @@ void sym_declare(sym_id s, value v, srcloc at) {
 }
 
 void sym_local(sym_id s, value v, srcloc at) {
+  v = value_plain(v);
   ensure_level0();
   uint32_t level = scope_level();
   binding *b = st.top[s];
@@ -165,6 +167,7 @@ void sym_local(sym_id s, value v, srcloc at) {
 }
 
 void sym_local_at(sym_id s, value v, srcloc at, uint32_t level) {
+  v = value_plain(v);
   ensure_level0();
   if (level >= scope_level()) {
     sym_local(s, v, at);

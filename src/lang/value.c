@@ -34,6 +34,11 @@ void value_components(const value *v, int dim, double *out) {
 
 vec3 value_to_vec3(const value *v) {
   double c[3];
+  if (v->kind == VAL_FLOAT && v->dim > 1) {
+    /* a vector's member, first in a vector expression (value_plain) */
+    for (int i = 0; i < 3; i++) c[i] = i < v->dim ? v->u.v[i] : 0;
+    return v3(c[0], c[1], c[2]);
+  }
   value_components(v, 3, c);
   return v3(c[0], c[1], c[2]);
 }

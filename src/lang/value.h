@@ -103,6 +103,17 @@ static inline value value_float(double f) {
   v.u.v[0] = f;
   return v;
 }
+
+/* A float made by a member of a vector (V.y) keeps, in dim and u.v[1..],
+ * the rest of the vector: where POV-Ray reads a vector (a position, a
+ * direction, vlength's argument ...) and such a float comes first in the
+ * expression, it reads that vector with the member in its first place
+ * (<1, 2, 3>.y as <2, 2, 3>), as POV-Ray 3.7 does.  Everywhere else it
+ * is the float.  A stored value is always the float alone. */
+static inline value value_plain(value v) {
+  if (v.kind == VAL_FLOAT) v.dim = 1;
+  return v;
+}
 value value_vector(int dim, const double *c);
 static inline value value_vec3(vec3 a) {
   double c[3] = {a.x, a.y, a.z};
