@@ -83,21 +83,6 @@ void noise_init(void) {
   pthread_once(&once, noise_setup);
 }
 
-static uint32_t mix32(uint32_t h) {
-  h ^= h >> 16;
-  h *= 0x7FEB352DU;
-  h ^= h >> 15;
-  h *= 0x846CA68BU;
-  h ^= h >> 16;
-  return h;
-}
-
-static uint32_t hash3(uint32_t x, uint32_t y, uint32_t z) {
-  uint32_t h = mix32((uint32_t)x * 0x8DA6B343U);
-  h = mix32(h ^ ((uint32_t)y * 0xD8163841U));
-  return mix32(h ^ ((uint32_t)z * 0xCB1AB31FU));
-}
-
 static double scurve(double t) {
   return t * t * (3.0 - 2.0 * t);
 }
@@ -367,16 +352,16 @@ double noise_cell_value(int ix, int iy, int iz) {
   return cell_rand[cell_hash(ix, iy, iz)];
 }
 
-vec3 noise_cell_nucleus(int ix, int iy, int iz) {
+void noise_cell_rands(int ix, int iy, int iz, double r[3]) {
   noise_init();
-  const double *r = cell_rand + cell_hash(ix, iy, iz);
-  return v3(ix + r[0], iy + r[1], iz + r[2]);
+  const double *c = cell_rand + cell_hash(ix, iy, iz);
+  r[0] = c[0], r[1] = c[1], r[2] = c[2];
 }
 
-double noise_cell_random(int ix, int iy, int iz, int k) {
-  uint32_t h = mix32(hash3((uint32_t)ix, (uint32_t)iy, (uint32_t)iz) ^
-                     (uint32_t)(k + 1) * 0x9E3779B9U);
-  return (double)h / 4294967296.0;
+vec3 noise_cell_nucleus(int ix, int iy, int iz) {
+  double r[3];
+  noise_cell_rands(ix, iy, iz, r);
+  return v3(ix + r[0], iy + r[1], iz + r[2]);
 }
 
 /* POV-Ray computes sin() of the fraction scaled by 50000 and back, which

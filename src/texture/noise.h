@@ -3,9 +3,9 @@
  * noise_table.c), blend and order of sums, its three generators, and its
  * octave sums (turbulence: octaves, omega, lambda).  The wave centres of
  * ripples and waves are POV-Ray's too: its vector noise at <i, 0, 0>.
- * The random numbers of cells, crackle and facets are POV-Ray's too
- * (noise_cell_value, noise_cell_nucleus); black_hole's uncertainty
- * (noise_cell_random) is scry's own.
+ * The random numbers of cells, crackle, facets and black_hole's
+ * uncertainty are POV-Ray's too (noise_cell_value, noise_cell_nucleus,
+ * noise_cell_rands).
  *
  * All functions are pure and thread-safe; noise_init() fills the tables
  * once and is called by the first user (it is cheap). */
@@ -53,15 +53,14 @@ double noise_turbulence(vec3 p, const turb_params *t, int generator);
 /* Vector turbulence (DTurbulence), the displacement of turbulence. */
 vec3 noise_dturbulence(vec3 p, const turb_params *t);
 
-/* A pseudo-random number in [0, 1) of scry's own for an integer lattice
- * cell (black_hole's uncertainty); k picks one of several independent
- * numbers per cell. */
-double noise_cell_random(int ix, int iy, int iz, int k);
 /* POV-Ray's random numbers of the cell patterns: the value of integer
  * cell <ix, iy, iz> (cells), and its nucleus, a point in it (crackle,
  * facets). */
 double noise_cell_value(int ix, int iy, int iz);
 vec3 noise_cell_nucleus(int ix, int iy, int iz);
+/* the three numbers in [0, 1) the nucleus adds (black_hole's uncertainty
+ * moves each repeated hole by them, as POV-Ray does) */
+void noise_cell_rands(int ix, int iy, int iz, double r[3]);
 
 /* POV-Ray's wave shapes, used by the wave forms and several patterns:
  * cycloidal(v) is sin(2 pi v) computed on v's fraction, quantised as

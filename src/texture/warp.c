@@ -93,9 +93,11 @@ static vec3 black_hole(vec3 p, const warp *w) {
            bz = block_of(p.z, rep.z);
     if (w->u.black_hole.uncertain) {
       vec3 u = w->u.black_hole.uncertainty;
-      centre.x += noise_cell_random((int)bx, (int)by, (int)bz, 0) * u.x;
-      centre.y += noise_cell_random((int)bx, (int)by, (int)bz, 1) * u.y;
-      centre.z += noise_cell_random((int)bx, (int)by, (int)bz, 2) * u.z;
+      double r[3];
+      noise_cell_rands((int)bx, (int)by, (int)bz, r);
+      centre.x += r[0] * u.x;
+      centre.y += r[1] * u.y;
+      centre.z += r[2] * u.z;
     }
     centre = v3_add(centre, v3(rep.x * bx, rep.y * by, rep.z * bz));
   }
