@@ -39,7 +39,7 @@ libgrammar_a_CFLAGS = -std=c11 -Wall -Wno-unused-function \
 libscry_a_SOURCES = \
 	src/util/arena.c src/util/arena.h \
 	src/math/vec.h src/math/xform.c src/math/xform.h \
-	src/math/bbox.c src/math/bbox.h src/math/roots.c src/math/roots.h \
+	src/math/bbox.c src/math/bbox.h src/math/roots.c src/math/roots.h src/math/povrand.h \
 	src/lang/diag.c src/lang/diag.h src/lang/srcfile.c src/lang/srcfile.h \
 	src/lang/lex.c src/lang/lex.h src/lang/symtab.c src/lang/symtab.h \
 	src/lang/value.c src/lang/value.h src/lang/ast.c src/lang/ast.h \

@@ -70,6 +70,11 @@ int parser_run(struct lang *L);
 #include "lang/lex.h"
 #include "lang/stcache.h"
 
+/* texture { [uv_mapping] TEXTURE_ID ... }: an identifier anywhere else */
+#define TEXTURE_ID_NOT_FIRST                                                  \
+  "a texture identifier can come only first in texture { } (or after "      \
+  "uv_mapping)"
+
 /* A node's location is that of its first token; an empty rule takes the
  * location of the token before it. */
 #define YYLLOC_DEFAULT(cur, rhs, n)                                           \
@@ -1073,8 +1078,7 @@ texture:
 texture_body:
   texture_head texture_items
     { if ($1.head && $2.head && $2.head->kind == AST_IDENT)
-        diag_error($2.head->loc, "a texture identifier can come only first in "
-                   "texture { } (or after uv_mapping)");
+        diag_error($2.head->loc, "%s", TEXTURE_ID_NOT_FIRST);
       $$ = ast_list_join($1, $2); }
 ;
 
@@ -1095,8 +1099,7 @@ texture_items:
 | texture_items K_UV_MAPPING TEXTURE_ID
     { ast *id = ast_new(L, AST_IDENT, @3, 1, V1($3), L1(@3));
       if ($1.head) {
-        diag_error(@3, "a texture identifier can come only first in "
-                   "texture { } (or after uv_mapping)");
+        diag_error(@3, "%s", TEXTURE_ID_NOT_FIRST);
         $$ = $1;
       } else {
         $$ = ast_list_add(

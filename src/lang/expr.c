@@ -13,6 +13,7 @@
 #include "lang/srcfile.h"
 #include "lang/fn.h"
 #include "lang/vspline.h"
+#include "math/povrand.h"
 #include "math/xform.h"
 #include "texture/noise.h"
 #include "parser.h"
@@ -129,19 +130,30 @@ static const char *op_name(int op) {
 
 /* ---- Operators ------------------------------------------------------- */
 
-/* One component of a binary operation. */
-static double apply(int op, double x, double y, srcloc at) {
+/* + - * / of one component; division by zero gives a huge value */
+static double arith(int op, double x, double y) {
   switch (op) {
   case '+': return x + y;
   case '-': return x - y;
   case '*': return x * y;
+  default: return y == 0 ? INFINITY : x / y;
+  }
+}
+
+static bool is_arith(int op) {
+  return op == '+' || op == '-' || op == '*' || op == '/';
+}
+
+/* One component of a binary operation. */
+static double apply(int op, double x, double y, srcloc at) {
+  switch (op) {
+  case '+':
+  case '-':
+  case '*': return arith(op, x, y);
   case '/':
-    if (y == 0) {
-      /* POV-Ray warns and goes on with a huge value */
-      diag_warning(at, "division by zero");
-      return INFINITY;
-    }
-    return x / y;
+    /* POV-Ray warns and goes on with a huge value */
+    if (y == 0) diag_warning(at, "division by zero");
+    return arith(op, x, y);
   case '&': return expr_truth(x) && expr_truth(y);
   case '|': return expr_truth(x) || expr_truth(y);
   }
@@ -155,16 +167,9 @@ value expr_binary(lang *L, int op, value a, value b, srcloc at) {
     value r = value_float(apply(op, a.u.v[0], b.u.v[0], at));
     /* a vector's member first: the rest of its vector goes along, each
        component with the float on the right (value_plain) */
-    if (a.dim > 1 && (op == '+' || op == '-' || op == '*' || op == '/')) {
+    if (a.dim > 1 && is_arith(op)) {
       r.dim = a.dim;
-      for (int i = 1; i < a.dim; i++) {
-        double x = a.u.v[i], y = b.u.v[0];
-        r.u.v[i] = op == '+'   ? x + y
-                   : op == '-' ? x - y
-                   : op == '*' ? x * y
-                   : y == 0    ? INFINITY
-                               : x / y;
-      }
+      for (int i = 1; i < a.dim; i++) r.u.v[i] = arith(op, a.u.v[i], b.u.v[0]);
     }
     return r;
   }
@@ -535,7 +540,7 @@ static double fn_seed(double n) {
 bool expr_rand(double stream, double *out) {
   if (!(stream >= 0 && stream < (double)rnd.n)) return false;
   uint32_t *s = &rnd.state[(size_t)stream];
-  *s = *s * 1812433253u + 12345u;
+  *s = pov_lcg_step(*s);
   *out = (double)*s / 4294967295.0;
   return true;
 }

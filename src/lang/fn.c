@@ -266,8 +266,8 @@ static double eval_op(fn_op op, int a, const double *v, int n) {
   case FN_DIV: return v[0] / v[1];
   case FN_LT: return v[0] < v[1];
   case FN_LE: return v[0] <= v[1];
-  /* unlike float expressions, POV-Ray's functions compare exactly, and
-     any value but zero is true: (1 + 1e-11 = 1) is 0, (1e-11 & 1) is 1 */
+  /* unlike float expressions (EXPR_EPSILON), POV-Ray's functions compare
+     exactly, and any value but zero is true */
   case FN_EQ: return v[0] == v[1];
   case FN_NE: return v[0] != v[1];
   case FN_GE: return v[0] >= v[1];
