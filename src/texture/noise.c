@@ -26,6 +26,8 @@
  *   sums round as POV-Ray's do. */
 #include "texture/noise.h"
 
+#include "math/povrand.h"
+
 #include <math.h>
 #include <pthread.h>
 #include <stdbool.h>
@@ -35,6 +37,9 @@
 #define LATTICE_OFFSET 10000
 /* points this close below an integer count as on it */
 #define LATTICE_EPSILON 1e-10
+/* coordinates beyond this have no int cell (POV-Ray's conversion to int
+   is undefined there); their noise is that of cell 0 */
+#define LATTICE_INT_LIMIT 2e9
 
 static uint16_t perm[2 * HASH_SIZE];
 
@@ -43,20 +48,13 @@ static uint16_t perm[2 * HASH_SIZE];
 #define RANGE_LOW   1.05242
 #define RANGE_SCALE 0.48985582
 
-/* POV-Ray's linear congruential generator: the next state and its 15-bit
- * number. */
-static unsigned lcg_next(uint32_t *state) {
-  *state = *state * 1812433253U + 12345U;
-  return (*state >> 16) & 0x7FFF;
-}
-
 static vec3 wave_centre[NOISE_WAVES_MAX];
 
 static void perm_init(void) {
   for (int i = 0; i < HASH_SIZE; i++) perm[i] = (uint16_t)i;
   uint32_t state = 0;
   for (int i = HASH_SIZE - 1; i >= 0; i--) {
-    int j = (int)(lcg_next(&state) % HASH_SIZE);
+    int j = (int)(pov_lcg_next15(&state) % HASH_SIZE);
     uint16_t t = perm[i];
     perm[i] = perm[j];
     perm[j] = t;
@@ -68,6 +66,9 @@ static void solid_init(void);
 static void cell_rands_init(void);
 static vec3 vector_noise(vec3 p);
 
+/* set once the tables are filled: the evaluators' check is one load */
+static bool tables_ready;
+
 static void noise_setup(void) {
   perm_init();
   solid_init();
@@ -75,12 +76,18 @@ static void noise_setup(void) {
   /* the wave centres: the vector noise at <i, 0, 0>, made unit vectors */
   for (int i = 0; i < NOISE_WAVES_MAX; i++)
     wave_centre[i] = v3_norm(vector_noise(v3(i, 0, 0)));
+  __atomic_store_n(&tables_ready, true, __ATOMIC_RELEASE);
 }
 
 /* once, whichever thread asks first */
 void noise_init(void) {
   static pthread_once_t once = PTHREAD_ONCE_INIT;
   pthread_once(&once, noise_setup);
+}
+
+/* noise_init for the evaluators, which run per point */
+static inline void ready(void) {
+  if (!__atomic_load_n(&tables_ready, __ATOMIC_ACQUIRE)) noise_init();
 }
 
 static double scurve(double t) {
@@ -92,7 +99,7 @@ static double scurve(double t) {
  * epsilon).  Far out, where the cell does not fit an int, the fraction is
  * 0 (POV-Ray's conversion is undefined there). */
 static double lattice(double x, int *cell) {
-  if (!(x > -2e9 && x < 2e9)) {
+  if (!(x > -LATTICE_INT_LIMIT && x < LATTICE_INT_LIMIT)) {
     *cell = 0;
     return 0;
   }
@@ -107,7 +114,7 @@ static inline int entry(int i, int j, int k) {
 }
 
 int noise_lattice_entry(int x, int y, int z) {
-  noise_init();
+  ready();
   int i, j, k;
   lattice(x, &i), lattice(y, &j), lattice(z, &k);
   return entry(i, j, k);
@@ -134,10 +141,8 @@ static inline double wavelet(int e, double w, double dx, double dy, double dz) {
   return w * (r[0] * 0.5 + r[1] * dx + r[2] * dy + r[3] * dz);
 }
 
-/* The eight corners in the order POV-Ray sums them for the scalar noise
- * (bits: 1 x, 2 y, 4 z). */
-static const int scalar_order[8] = {0, 1, 2, 3, 4, 5, 6, 7};
-/* ... and for the vector noise */
+/* The scalar noise sums the eight corners in the order of their bits
+ * (1 x, 2 y, 4 z); the vector noise, as POV-Ray, in this order: */
 static const int vector_order[8] = {0, 1, 3, 2, 6, 7, 5, 4};
 
 /* corner n's table entry, weight and offsets */
@@ -157,7 +162,7 @@ static double raw_noise(vec3 p) {
   double sum = 0;
   for (int i = 0; i < 8; i++) {
     double w, d[3];
-    int e = corner(&c, scalar_order[i], &w, d);
+    int e = corner(&c, i, &w, d);
     double v = wavelet(e, w, d[0], d[1], d[2]);
     sum = i ? sum + v : v;
   }
@@ -178,6 +183,9 @@ static double clip01(double v) {
  * fractions; the result is 0.5 (1.59 n + 0.985), clipped. */
 #define SOLID_N        2048
 #define SOLID_ROLLOVER 10000000.023157213
+/* gradients shorter than this (squared) are drawn again: too short to
+   point anywhere once normalised */
+#define SOLID_MIN_LENGTH2 1.0e-5
 
 static int solid_perm[2 * (SOLID_N + 1)];
 static vec3 solid_grad[2 * (SOLID_N + 1)];
@@ -188,10 +196,11 @@ static void solid_init(void) {
     double g[3], l;
     do {
       for (int k = 0; k < 3; k++)
-        g[k] = (double)((int)(lcg_next(&state) % (2 * SOLID_N)) - SOLID_N) /
-               SOLID_N;
+        g[k] =
+            (double)((int)(pov_lcg_next15(&state) % (2 * SOLID_N)) - SOLID_N) /
+            SOLID_N;
       l = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
-    } while (l > 1.0 || l < 1.0e-5);
+    } while (l > 1.0 || l < SOLID_MIN_LENGTH2);
     double n = sqrt(l);
     solid_grad[i] = v3(g[0] / n, g[1] / n, g[2] / n);
   }
@@ -199,7 +208,7 @@ static void solid_init(void) {
   solid_perm[SOLID_N] = 0;
   for (int i = SOLID_N; i > 0; i -= 2) {
     int k = solid_perm[i];
-    int j = (int)(lcg_next(&state) % SOLID_N);
+    int j = (int)(pov_lcg_next15(&state) % SOLID_N);
     solid_perm[i] = solid_perm[j];
     solid_perm[j] = k;
   }
@@ -213,7 +222,7 @@ static void solid_init(void) {
 static void solid_setup(double x, int *b0, int *b1, double *r0, double *r1) {
   double t = x + SOLID_ROLLOVER;
   double f = floor(t);
-  int it = f > -2e9 && f < 2e9 ? (int)f : 0;
+  int it = f > -LATTICE_INT_LIMIT && f < LATTICE_INT_LIMIT ? (int)f : 0;
   *b0 = it & (SOLID_N - 1);
   *b1 = (*b0 + 1) & (SOLID_N - 1);
   *r0 = t - it;
@@ -253,7 +262,7 @@ static double perlin_noise(vec3 p) {
 }
 
 double noise_value(vec3 p, int generator) {
-  noise_init();
+  ready();
   if (generator == NOISE_PERLIN) return perlin_noise(p);
   double raw = raw_noise(p);
   if (generator == NOISE_ORIGINAL) return clip01(raw + 0.5);
@@ -276,7 +285,7 @@ static vec3 vector_noise(vec3 p) {
 }
 
 vec3 noise_vector(vec3 p) {
-  noise_init();
+  ready();
   return vector_noise(p);
 }
 
@@ -348,12 +357,12 @@ static inline int cell_hash(int x, int y, int z) {
 }
 
 double noise_cell_value(int ix, int iy, int iz) {
-  noise_init();
+  ready();
   return cell_rand[cell_hash(ix, iy, iz)];
 }
 
 void noise_cell_rands(int ix, int iy, int iz, double r[3]) {
-  noise_init();
+  ready();
   const double *c = cell_rand + cell_hash(ix, iy, iz);
   r[0] = c[0], r[1] = c[1], r[2] = c[2];
 }
@@ -377,13 +386,18 @@ double noise_triangle_wave(double v) {
 }
 
 vec3 noise_wave_source(int i) {
-  noise_init();
+  ready();
   return wave_centre[i];
 }
+
+/* POV-Ray's wave frequencies: its generator's 15-bit numbers (started at
+ * -560851967) scaled to [0, 1], plus this least frequency */
+#define WAVE_FREQUENCY_SCALE 0.000030518509476
+#define WAVE_FREQUENCY_MIN   0.01
 
 double noise_wave_frequency(int i) {
   uint32_t state = (uint32_t)-560851967;
   unsigned r = 0;
-  for (int k = 0; k <= i; k++) r = lcg_next(&state);
-  return (double)r * 0.000030518509476 + 0.01;
+  for (int k = 0; k <= i; k++) r = pov_lcg_next15(&state);
+  return (double)r * WAVE_FREQUENCY_SCALE + WAVE_FREQUENCY_MIN;
 }
