@@ -91,7 +91,8 @@ static value promote_pair(const value *a, const value *b, double *x,
 }
 
 /* POV-Ray's comparisons: = and != with its tolerance, < and > exact,
- * <= and >= as < or =, > or = (so 1 + 0.99e-10 <= 1). */
+ * <= and >= as < or =, > or = (so a value less than EXPR_EPSILON above
+ * b is <= b). */
 static double compare(int op, double a, double b) {
   switch (op) {
   case '<': return a < b;

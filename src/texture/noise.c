@@ -12,7 +12,8 @@
  *
  * The facts, all POV-Ray's:
  * - the lattice cell of x is (int)x, or for negative x (int)(x - (1 -
- *   1e-10)), so a point within 1e-10 below an integer counts as on it;
+ *   LATTICE_EPSILON)), so a point within LATTICE_EPSILON below an integer
+ *   counts as on it;
  *   that cell, plus 10000, modulo 4096, is what the hash reads;
  * - the hash is a permutation P of 0..4095 (read twice over, 8192
  *   entries): the entry of corner (i, j, k) is P[P[P[i] ^ j] ^ k] mod 256;
@@ -175,10 +176,10 @@ static double clip01(double v) {
 
 /* Generator 3: Perlin's gradient noise, POV-Ray's: 2048 unit gradients
  * (components from POV-Ray's generator started at 1, (n mod 4096 - 2048)
- * / 2048, kept when their squared length is in [1e-5, 1]) and a
+ * / 2048, kept when their squared length is in [SOLID_MIN_LENGTH2, 1]) and a
  * permutation of them (the identity, its entries 2048, 2046, ... 2 each
  * swapped with the place the generator gives modulo 2048), both read
- * twice over; coordinates are moved by 10000000.023157213 before their
+ * twice over; coordinates are moved by SOLID_ROLLOVER before their
  * cell is taken; the blend is linear interpolation by the s-curve of the
  * fractions; the result is 0.5 (1.59 n + 0.985), clipped. */
 #define SOLID_N        2048
