@@ -9,6 +9,10 @@
 
 %top{
 #include <config.h>
+/* flex's buffer, which the text passes through a piece at a time, and
+   the most it asks YY_INPUT for at once */
+#define YY_READ_BUF_SIZE (64 * 1024)
+#define YY_BUF_SIZE      (128 * 1024)
 }
 
 %{
@@ -30,14 +34,17 @@
 
 struct lex_state {
   srcfile *file;
-  const char *base;
+  /* flex reads the text through YY_INPUT, from `in` up to `stop`, into a
+     buffer of its own: the text is never written (a big file is a
+     read-only mapping of it, srcfile.c).  `at` is the offset of the next
+     match's start, `tok` that of the current one. */
+  uint32_t in, stop, at, tok;
   uint32_t cap;
   int comment_depth;
   uint32_t comment_start;
   bool ok;
-  /* Errors are printed after the scan: while it runs, flex keeps a NUL
-   * after the current token in the text, which would cut the source line
-   * shown under a message. */
+  /* Messages are printed after the scan: a file lexed in two halves keeps
+   * only some of each half's (lex_split). */
   int n_errors;
   uint32_t error_off[LEX_MAX_ERRORS];
   char error_msg[LEX_MAX_ERRORS][96];
@@ -55,16 +62,26 @@ struct lex_state {
   bool synced;
 };
 
-/* After the token where the two halves meet the scan stops, putting back
- * the byte flex keeps a NUL over after the current token. */
+/* After the token where the two halves meet the scan stops. */
 #define YY_BREAK                                                               \
-  if (yyextra->synced) {                                                       \
-    *yy_cp = yyg->yy_hold_char;                                                \
-    return 0;                                                                  \
-  }                                                                            \
+  if (yyextra->synced) return 0;                                               \
   break;
 
-#define OFF() ((uint32_t)(yytext - yyextra->base))
+#define OFF() (yyextra->tok)
+
+#define YY_INPUT(buf, result, max_size)                                        \
+  (result) = feed(yyextra, (buf), (size_t)(max_size))
+#define YY_USER_ACTION                                                         \
+  yyextra->tok = yyextra->at;                                                  \
+  yyextra->at += (uint32_t)yyleng;
+/* Puts back all of the current match but its first byte. */
+#define LESS_ALL_BUT_FIRST()                                                   \
+  do {                                                                         \
+    yyless(1);                                                                 \
+    yyextra->at = yyextra->tok + 1;                                            \
+  } while (0)
+
+static size_t feed(struct lex_state *s, char *buf, size_t max);
 
 static void emit(struct lex_state *s, int kind, uint32_t off);
 static void number(struct lex_state *s, const char *text, uint32_t off);
@@ -107,7 +124,7 @@ VECLIT  "<"{SP}{SNUM}{SP}(","{SP}{SNUM}{SP}){1,4}">"
 
 {NUM}                { number(yyextra, yytext, OFF()); }
 
-{VECLIT}             { if (!vector_literal(yyextra, OFF())) yyless(1); }
+{VECLIT}             { if (!vector_literal(yyextra, OFF())) LESS_ALL_BUT_FIRST(); }
 
 \"([^"\\]|\\(.|\n))*\"  { emit(yyextra, STRING, OFF()); }
 \"([^"\\]|\\(.|\n))*\\?  { lex_error(yyextra, OFF(),
@@ -279,15 +296,23 @@ static bool is_binary(const srcfile *f, uint32_t *at) {
   return true;
 }
 
-/* Scans [base, base + size), whose last two bytes are NUL (flex's rule),
- * into s. */
-static void scan(struct lex_state *s, char *base, size_t size) {
+/* flex's YY_INPUT: the next bytes of the part being scanned. */
+static size_t feed(struct lex_state *s, char *buf, size_t max) {
+  size_t n = s->stop - s->in;
+  if (n > max) n = max;
+  memcpy(buf, s->file->text + s->in, n);
+  s->in += (uint32_t)n;
+  return n;
+}
+
+/* Scans the text's bytes [from, to) into s (the text of s->file: the
+ * second half's part has the file's). */
+static void scan(struct lex_state *s, uint32_t from, uint32_t to) {
   yyscan_t scanner;
   if (lexer_lex_init_extra(s, &scanner)) abort();
-  YY_BUFFER_STATE buf = lexer__scan_buffer(base, size, scanner);
-  if (!buf) abort();
+  s->in = s->at = from;
+  s->stop = to;
   lexer_lex(scanner);
-  lexer__delete_buffer(buf, scanner);
   lexer_lex_destroy(scanner);
 }
 
@@ -307,9 +332,7 @@ static void lex_state_init(struct lex_state *s, srcfile *f, uint32_t len) {
 
    A file of lex_split_min bytes or more is lexed in two halves at once.
    The split point p is a newline near the middle.  The main thread lexes
-   [0, p) with the buffer ending there (NULs over the newline and the byte
-   after it, so that neither scanner reads the other's bytes); the second
-   thread lexes [p + 2, end) into arrays of its own.  Then the main thread
+   [0, p) and the second thread [p + 1, end), into arrays of its own.  Then the main thread
    goes back to the start of its last token (or of a vector literal the
    end may have cut: a '<' followed only by numbers, commas and signs),
    lexes on over the real text, and stops at the first token the second
@@ -329,13 +352,12 @@ unsigned lex_splits_joined;
 typedef struct lex_half {
   srcfile part; /* its tokens and numbers */
   struct lex_state st;
-  char *base;
-  size_t size;
+  uint32_t from, to;
 } lex_half;
 
 static void *lex_half_run(void *arg) {
   lex_half *h = arg;
-  scan(&h->st, h->base, h->size);
+  scan(&h->st, h->from, h->to);
   return NULL;
 }
 
@@ -419,29 +441,25 @@ static void take_other(struct lex_state *s, const srcfile *o, uint32_t from) {
  * split point, no thread, or a half's list of messages full), with s and
  * f as they were. */
 static bool lex_split(srcfile *f, struct lex_state *s) {
-  char *text = f->text;
+  const char *text = f->text;
   uint32_t p = f->len / 2;
   while (p + 2 < f->len && text[p] != '\n') p++;
   if (p + 2 >= f->len) return false;
   lex_half h;
   memset(&h, 0, sizeof h);
   lex_state_init(&h.st, &h.part, f->len - p);
-  h.part.text = text;
-  h.st.base = text;
+  h.part.text = f->text;
   h.st.no_symbols = true;
-  h.base = text + p + 2;
-  h.size = f->len - p; /* through the text's own two NULs */
+  h.from = p + 1;
+  h.to = f->len;
   /* the keyword table is built on first use: not by two threads */
   parser_init();
-  char keep[2] = {text[p], text[p + 1]};
-  text[p] = text[p + 1] = '\0';
   pthread_t th;
   bool ok = pthread_create(&th, NULL, lex_half_run, &h) == 0;
   if (ok) {
-    scan(s, text, p + 2);
+    scan(s, 0, p);
     pthread_join(th, NULL);
   }
-  text[p] = keep[0], text[p + 1] = keep[1];
   /* with as many messages as are kept, later ones would be unknown */
   ok = ok && s->n_errors < LEX_MAX_ERRORS && h.st.n_errors < LEX_MAX_ERRORS;
   if (ok) {
@@ -450,8 +468,8 @@ static bool lex_split(srcfile *f, struct lex_state *s) {
        the split cut) is found again by the rescan */
     drop_messages_from(s, r);
     s->other = &h.part;
-    s->other_from = p + 2;
-    scan(s, text + r, f->len - r + 2);
+    s->other_from = p + 1;
+    scan(s, r, f->len);
     s->other = NULL;
     if (s->synced) {
       /* the second half's messages before the meeting point were about
@@ -493,10 +511,7 @@ bool lex_file(srcfile *f) {
   }
   struct lex_state st;
   lex_state_init(&st, f, f->len);
-  st.base = f->text;
-  /* The text was allocated with two trailing NULs, as flex requires. */
-  if (f->len < lex_split_min || !lex_split(f, &st))
-    scan(&st, f->text, f->len + 2);
+  if (f->len < lex_split_min || !lex_split(f, &st)) scan(&st, 0, f->len);
   emit(&st, 0, f->len);
   for (int i = 0; i < st.n_errors; i++) {
     srcloc at = {f->id, st.error_off[i]};

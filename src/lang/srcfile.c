@@ -1,10 +1,14 @@
 #include "lang/srcfile.h"
 
 #include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "lang/lex.h"
 #include "util/arena.h"
@@ -36,7 +40,8 @@ static char *dir_of(const char *path) {
   return d;
 }
 
-static srcfile *add(char *path, const char *name, char *text, uint32_t len) {
+static srcfile *add(char *path, const char *name, const char *text,
+                    uint32_t len, size_t mapped) {
   if (reg.n == reg.cap) {
     reg.cap = reg.cap ? reg.cap * 2 : 16;
     reg.files = realloc(reg.files, reg.cap * sizeof *reg.files);
@@ -50,22 +55,104 @@ static srcfile *add(char *path, const char *name, char *text, uint32_t len) {
   f->dir = dir_of(path);
   f->text = text;
   f->len = len;
+  f->mapped = mapped;
   reg.files[reg.n++] = f;
   f->lexed_ok = lex_file(f);
   return f;
 }
 
-/* Reads the whole file with two NUL bytes after it (flex's buffer
- * convention). */
-static char *read_all(const char *path, uint32_t *len) {
+/* ---- Mapped files ------------------------------------------------------
+
+   A read of a mapped file past its end (the file was cut short after it
+   was mapped) raises SIGBUS.  The handler says which file, if the address
+   is in one, and ends the run; any other SIGBUS is the system's. */
+
+static struct {
+  const char *lo, *hi;
+  const char *name;
+} maps[64];
+static volatile sig_atomic_t n_maps;
+
+static void put(const char *s) {
+  ssize_t r = write(STDERR_FILENO, s, strlen(s));
+  (void)r;
+}
+
+static void on_sigbus(int sig, siginfo_t *info, void *ctx) {
+  (void)ctx;
+  const char *a = info->si_addr;
+  for (sig_atomic_t i = 0; i < n_maps; i++)
+    if (a >= maps[i].lo && a < maps[i].hi) {
+      put("scry: error: ");
+      put(maps[i].name);
+      put(" was changed (cut short) while it was being read\n");
+      _exit(1);
+    }
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+static void watch_map(const char *p, size_t n, const char *name) {
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_sigaction = on_sigbus;
+  sa.sa_flags = SA_SIGINFO;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGBUS, &sa, NULL);
+  for (sig_atomic_t i = 0; i < n_maps; i++)
+    if (!maps[i].lo) {
+      maps[i].lo = p, maps[i].hi = p + n, maps[i].name = name;
+      return;
+    }
+  if (n_maps < (sig_atomic_t)(sizeof maps / sizeof *maps)) {
+    maps[n_maps].lo = p, maps[n_maps].hi = p + n, maps[n_maps].name = name;
+    n_maps++;
+  }
+}
+
+static void unwatch_map(const char *p) {
+  for (sig_atomic_t i = 0; i < n_maps; i++)
+    if (maps[i].lo == p) maps[i].lo = maps[i].hi = NULL;
+}
+
+/* Maps len bytes of fd read-only with whole zero pages after them, so
+ * that at least two NULs follow the text; NULL if the system will not. */
+static char *map_file(int fd, size_t len, size_t *mapped) {
+  size_t page = (size_t)sysconf(_SC_PAGESIZE);
+  size_t span = (len + 2 + page - 1) / page * page;
+  char *p = mmap(NULL, span, PROT_READ, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED) return NULL;
+  /* the file's pages over the zeros; past len its last page reads 0 */
+  if (mmap(p, len, PROT_READ, MAP_PRIVATE | MAP_FIXED | MAP_POPULATE, fd, 0) ==
+      MAP_FAILED) {
+    munmap(p, span);
+    return NULL;
+  }
+  *mapped = span;
+  return p;
+}
+
+/* Reads the whole file with two NUL bytes after it; a big regular file is
+ * mapped (*mapped its mapping's length, else 0). */
+static char *read_all(const char *path, uint32_t *len, size_t *mapped) {
+  *mapped = 0;
   FILE *fp = fopen(path, "rb");
   if (!fp) return NULL;
   size_t cap = 1 << 16, n = 0;
   /* a regular file is read into a buffer of its size at once */
   struct stat st;
   if (fstat(fileno(fp), &st) == 0 && S_ISREG(st.st_mode) &&
-      st.st_size < MAX_FILE_BYTES)
+      st.st_size < MAX_FILE_BYTES) {
+    if (st.st_size >= SRCFILE_MAP_MIN) {
+      char *p = map_file(fileno(fp), (size_t)st.st_size, mapped);
+      if (p) {
+        fclose(fp);
+        *len = (uint32_t)st.st_size;
+        return p;
+      }
+    }
     cap = (size_t)st.st_size + 3;
+  }
   char *buf = xmalloc(cap);
   for (;;) {
     if (cap - n < 3) {
@@ -97,9 +184,12 @@ srcfile *srcfile_load(const char *path, const char *name) {
   for (uint32_t i = 0; i < reg.n; i++)
     if (strcmp(reg.files[i]->path, path) == 0) return reg.files[i];
   uint32_t len;
-  char *text = read_all(path, &len);
+  size_t mapped;
+  char *text = read_all(path, &len, &mapped);
   if (!text) return NULL;
-  return add(dup_str(path), name, text, len);
+  char *p = dup_str(path);
+  if (mapped) watch_map(text, mapped, p);
+  return add(p, name, text, len, mapped);
 }
 
 srcfile *srcfile_from_string(const char *name, const char *text) {
@@ -110,7 +200,7 @@ srcfile *srcfile_from_string(const char *name, const char *text) {
   buf[n] = buf[n + 1] = '\0';
   char path[64];
   snprintf(path, sizeof path, "<string %u>", reg.n);
-  return add(dup_str(path), name, buf, (uint32_t)n);
+  return add(dup_str(path), name, buf, (uint32_t)n, 0);
 }
 
 srcfile *srcfile_get(uint32_t id) {
@@ -171,7 +261,12 @@ void srcfile_free_all(void) {
     free(f->path);
     free(f->name);
     free(f->dir);
-    free(f->text);
+    if (f->mapped) {
+      unwatch_map(f->text);
+      munmap((void *)f->text, f->mapped);
+    } else {
+      free((void *)f->text);
+    }
     free(f->line_start);
     free(f->kind);
     free(f->pos);

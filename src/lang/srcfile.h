@@ -18,8 +18,11 @@ typedef struct srcfile {
   char *path; /* as opened */
   char *name; /* as shown in messages */
   char *dir;  /* folder of path, for relative includes */
-  char *text; /* NUL-terminated */
+  /* read-only, with at least two NUL bytes after its len bytes (a big
+     file is a mapping of it: see srcfile_load) */
+  const char *text;
   uint32_t len;
+  size_t mapped;        /* bytes mapped at text, 0 if it was read into memory */
   uint32_t *line_start; /* offsets of line starts, computed on demand */
   uint32_t n_lines;
   /* Token kinds (the last is 0, end of file), with a decoded value packed
@@ -51,7 +54,12 @@ static inline uint32_t tok_aux(uint32_t w) {
 /* Reads and lexes path.  Returns NULL when the file cannot be read (the
  * caller reports that, since it knows who asked).  Lexical errors are
  * reported with their location and leave lexed_ok false.  The same path
- * is loaded only once. */
+ * is loaded only once.  A regular file of SRCFILE_MAP_MIN bytes or more is
+ * mapped, not copied: its pages are the system's file cache, with nothing
+ * to allocate or clear.  Such a file cut short while scry runs ends it
+ * with a message (and exit status 1) at the first read past its new end,
+ * as the system reports that read. */
+#define SRCFILE_MAP_MIN (1u << 20)
 srcfile *srcfile_load(const char *path, const char *name);
 /* A file made from a string (command-line declarations, tests). */
 srcfile *srcfile_from_string(const char *name, const char *text);

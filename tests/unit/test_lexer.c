@@ -6,6 +6,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmocka.h>
 
@@ -305,6 +307,99 @@ static void two_halves_as_one_random(void **state) {
   assert_true(lex_splits_joined - joined > 2000);
 }
 
+/* A scene file of exactly len bytes (len >= 2): lines of a mesh2's
+ * vectors, padded with spaces, ending in a newline. */
+static char *big_text(size_t len) {
+  char *t = malloc(len + 1);
+  size_t n = 0;
+  for (unsigned i = 0; n + 40 < len; i++)
+    n += (size_t)sprintf(t + n, "<%u.5, -%u, %ue-3>,\n", i, i % 97, i % 13);
+  memset(t + n, ' ', len - n - 1);
+  t[len - 1] = '\n';
+  t[len] = '\0';
+  return t;
+}
+
+static char *write_temp(const char *text, size_t len) {
+  char *path = strdup("/tmp/scry-test-lexer-XXXXXX");
+  int fd = mkstemp(path);
+  assert_true(fd >= 0);
+  assert_int_equal(write(fd, text, len), (ssize_t)len);
+  close(fd);
+  return path;
+}
+
+/* A big file is mapped: its tokens are those of the same text in memory,
+ * and the two NULs after it are there when its length is a whole number
+ * of pages, or one byte short of it. */
+static void mapped_files_lex_as_read(void **state) {
+  (void)state;
+  size_t page = (size_t)sysconf(_SC_PAGESIZE);
+  size_t sizes[] = {SRCFILE_MAP_MIN + 5 * page, SRCFILE_MAP_MIN + 5 * page - 1,
+                    SRCFILE_MAP_MIN + 777};
+  for (int k = 0; k < 3; k++) {
+    char *text = big_text(sizes[k]);
+    char *path = write_temp(text, sizes[k]);
+    srcfile *m = srcfile_load(path, "big.pov");
+    srcfile *r = srcfile_from_string("big.pov", text);
+    assert_non_null(m);
+    assert_true(m->mapped > 0);
+    assert_int_equal(r->mapped, 0);
+    assert_int_equal(m->len, sizes[k]);
+    assert_true(m->text[m->len] == '\0' && m->text[m->len + 1] == '\0');
+    assert_memory_equal(m->text, text, sizes[k]);
+    assert_int_equal(m->n_tok, r->n_tok);
+    assert_memory_equal(m->kind, r->kind, m->n_tok * sizeof *m->kind);
+    assert_memory_equal(m->pos, r->pos, m->n_tok * sizeof *m->pos);
+    assert_true(m->lexed_ok);
+    unlink(path);
+    free(path);
+    free(text);
+  }
+  assert_string_equal(messages(), "");
+}
+
+/* A mapped file cut short after it was loaded: reading past its new end
+ * ends the run with a message and status 1 (in a child process). */
+static void mapped_file_cut_short(void **state) {
+  (void)state;
+  size_t len = 2 * SRCFILE_MAP_MIN;
+  char *text = big_text(len);
+  char *path = write_temp(text, len);
+  int pipefd[2];
+  assert_int_equal(pipe(pipefd), 0);
+  pid_t pid = fork();
+  assert_true(pid >= 0);
+  if (pid == 0) {
+    dup2(pipefd[1], STDERR_FILENO);
+    srcfile *f = srcfile_load(path, "big.pov");
+    if (!f || truncate(path, 0) != 0) _exit(3);
+    size_t n;
+    const char *line = srcfile_line(f, f->len - 2, &n);
+    _exit(line && n > 0 ? 4 : 5); /* the read above does not return */
+  }
+  close(pipefd[1]);
+  char said[512] = {0};
+  size_t got = 0;
+  ssize_t r;
+  while (got + 1 < sizeof said &&
+         (r = read(pipefd[0], said + got, sizeof said - 1 - got)) > 0)
+    got += (size_t)r;
+  close(pipefd[0]);
+  int status;
+  assert_int_equal(waitpid(pid, &status, 0), pid);
+  assert_true(WIFEXITED(status));
+  assert_int_equal(WEXITSTATUS(status), 1);
+  char want[256];
+  snprintf(want, sizeof want,
+           "scry: error: %s was changed (cut short) while it was being read\n",
+           path);
+  assert_string_equal(said, want);
+  unlink(path);
+  free(path);
+  free(text);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test_setup_teardown(keywords_and_punctuation, setup,
@@ -322,6 +417,9 @@ int main(void) {
       cmocka_unit_test_setup_teardown(lexical_errors, setup, teardown),
       cmocka_unit_test_setup_teardown(stray_characters, setup, teardown),
       cmocka_unit_test_setup_teardown(two_halves_as_one, setup, teardown),
+      cmocka_unit_test_setup_teardown(mapped_files_lex_as_read, setup,
+                                      teardown),
+      cmocka_unit_test_setup_teardown(mapped_file_cut_short, setup, teardown),
       cmocka_unit_test_setup_teardown(two_halves_as_one_random, setup,
                                       teardown),
   };
