@@ -39,6 +39,10 @@ struct lex_state {
      read-only mapping of it, srcfile.c).  `at` is the offset of the next
      match's start, `tok` that of the current one. */
   uint32_t in, stop, at, tok;
+  /* a NUL byte was fed (at offset nul): the file is binary and the scan
+     ends there */
+  bool binary;
+  uint32_t nul;
   uint32_t cap;
   int comment_depth;
   uint32_t comment_start;
@@ -287,20 +291,19 @@ static void directive(struct lex_state *s, const char *text, size_t len,
   lex_error(s, off, msg);
 }
 
-/* A file with a NUL byte in it is binary, not a scene: one message says
- * so instead of one per stray byte. */
-static bool is_binary(const srcfile *f, uint32_t *at) {
-  const char *nul = memchr(f->text, '\0', f->len);
-  if (!nul) return false;
-  *at = (uint32_t)(nul - f->text);
-  return true;
-}
-
-/* flex's YY_INPUT: the next bytes of the part being scanned. */
+/* flex's YY_INPUT: the next bytes of the part being scanned.  A NUL
+ * byte among them makes the file binary, not a scene: the scan ends, and
+ * one message says so (lex_file) instead of one per stray byte. */
 static size_t feed(struct lex_state *s, char *buf, size_t max) {
   size_t n = s->stop - s->in;
   if (n > max) n = max;
   memcpy(buf, s->file->text + s->in, n);
+  const char *nul = memchr(buf, '\0', n);
+  if (nul) {
+    s->binary = true;
+    s->nul = s->in + (uint32_t)(nul - buf);
+    return 0;
+  }
   s->in += (uint32_t)n;
   return n;
 }
@@ -460,8 +463,10 @@ static bool lex_split(srcfile *f, struct lex_state *s) {
     scan(s, 0, p);
     pthread_join(th, NULL);
   }
-  /* with as many messages as are kept, later ones would be unknown */
-  ok = ok && s->n_errors < LEX_MAX_ERRORS && h.st.n_errors < LEX_MAX_ERRORS;
+  /* with as many messages as are kept, later ones would be unknown; a
+     binary file is found (its first NUL) by one scan */
+  ok = ok && s->n_errors < LEX_MAX_ERRORS && h.st.n_errors < LEX_MAX_ERRORS &&
+       !s->binary && !h.st.binary;
   if (ok) {
     uint32_t r = back_to_safe(f);
     /* what the first half found from r on (a string, a comment or a '#'
@@ -488,6 +493,7 @@ static bool lex_split(srcfile *f, struct lex_state *s) {
     f->n_nums = 0;
     s->n_errors = 0;
     s->ok = true;
+    s->binary = false;
     s->comment_depth = 0;
   }
   free(h.part.kind);
@@ -497,21 +503,16 @@ static bool lex_split(srcfile *f, struct lex_state *s) {
 }
 
 bool lex_file(srcfile *f) {
-  uint32_t nul;
-  if (is_binary(f, &nul)) {
-    diag_error(((srcloc){f->id, nul}), "this is not a scene file: it holds "
-               "binary data (a NUL byte at offset %u)", nul);
-    f->kind = malloc(sizeof *f->kind);
-    f->pos = malloc(sizeof *f->pos);
-    if (!f->kind || !f->pos) abort();
-    f->kind[0] = 0;
-    f->pos[0] = 0;
-    f->n_tok = 1;
-    return false;
-  }
   struct lex_state st;
   lex_state_init(&st, f, f->len);
   if (f->len < lex_split_min || !lex_split(f, &st)) scan(&st, 0, f->len);
+  if (st.binary) {
+    diag_error(((srcloc){f->id, st.nul}), "this is not a scene file: it "
+               "holds binary data (a NUL byte at offset %u)", st.nul);
+    f->n_tok = f->n_nums = 0;
+    st.n_errors = 0;
+    st.ok = false;
+  }
   emit(&st, 0, f->len);
   for (int i = 0; i < st.n_errors; i++) {
     srcloc at = {f->id, st.error_off[i]};
