@@ -9,6 +9,7 @@
 #include "shapes/mesh.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -702,38 +703,91 @@ void mesh_build_face(mesh_build *b, const uint32_t v[3], const uint32_t *n,
 /* Drops the zero-area triangles from every per-face array; returns how
  * many went, and the box of the corners of the others in *box (a point
  * when there are none). */
-static uint32_t drop_degenerate(mesh_build *b, bbox *box) {
-  uint32_t j = 0;
+/* ---- The hierarchy over the triangles --------------------------------
+
+   One pass over the faces drops the degenerate ones (zero area: POV-Ray
+   never hits them), makes a box item for each other one, carrying the
+   face's index, and finds the mesh's box; a big mesh takes it on two
+   threads, each over half of the faces.  The hierarchy is built over the
+   items, and then the per-face arrays are gathered in its leaf order,
+   which also leaves the dropped faces out. */
+
+/* Meshes of at least this many faces make their items on two threads. */
+#define MESH_PARALLEL_MIN 65536
+
+typedef struct item_part {
+  const mesh_build *b;
+  bvh_item *items; /* this part's first item */
+  uint32_t from, to; /* its faces */
+  uint32_t n;        /* items made */
+  float lo[3], hi[3];
+} item_part;
+
+static void make_items(item_part *p) {
+  const mesh_build *b = p->b;
   float lo[3] = {INFINITY, INFINITY, INFINITY},
         hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (uint32_t i = 0; i < b->n_f; i++) {
+  uint32_t n = 0;
+  for (uint32_t i = p->from; i < p->to; i++) {
     const uint32_t *f = b->f[i];
-    vec3 p[3];
-    for (int k = 0; k < 3; k++)
-      p[k] = v3(b->v[f[k]][0], b->v[f[k]][1], b->v[f[k]][2]);
-    if (tri_degenerate(p[0], p[1], p[2])) continue;
-    for (int k = 0; k < 3; k++)
-      for (int a = 0; a < 3; a++) {
-        float x = b->v[f[k]][a];
-        lo[a] = x < lo[a] ? x : lo[a];
-        hi[a] = x > hi[a] ? x : hi[a];
-      }
-    if (j != i) {
-      memcpy(b->f[j], b->f[i], sizeof b->f[j]);
-      if (b->fn && !b->fn_is_f) memcpy(b->fn[j], b->fn[i], sizeof b->fn[j]);
-      if (b->fuv && !b->fuv_is_f)
-        memcpy(b->fuv[j], b->fuv[i], sizeof b->fuv[j]);
-      if (b->ft) memcpy(b->ft[j], b->ft[i], sizeof b->ft[j]);
+    const float *c[3] = {b->v[f[0]], b->v[f[1]], b->v[f[2]]};
+    vec3 q[3];
+    for (int k = 0; k < 3; k++) q[k] = v3(c[k][0], c[k][1], c[k][2]);
+    if (tri_degenerate(q[0], q[1], q[2])) continue;
+    bvh_item *it = &p->items[n++];
+    for (int a = 0; a < 3; a++) {
+      float x = c[0][a], y = c[1][a], z = c[2][a];
+      float l = x < y ? x : y, h = x < y ? y : x;
+      l = z < l ? z : l;
+      h = z > h ? z : h;
+      it->lo[a] = l;
+      it->hi[a] = h;
+      lo[a] = l < lo[a] ? l : lo[a];
+      hi[a] = h > hi[a] ? h : hi[a];
     }
-    j++;
+    it->id = i;
+    it->pad = 0;
   }
-  uint32_t dropped = b->n_f - j;
-  b->n_f = j;
-  if (j)
+  p->n = n;
+  memcpy(p->lo, lo, sizeof lo);
+  memcpy(p->hi, hi, sizeof hi);
+}
+
+static void *make_items_thread(void *arg) {
+  make_items(arg);
+  return NULL;
+}
+
+/* The items of the faces that are not degenerate, in face order, into
+ * items (room for all); returns their number and sets the mesh's box
+ * (a point when there are none). */
+static uint32_t mesh_items(const mesh_build *b, bvh_item *items, bbox *box) {
+  uint32_t n = b->n_f, half = n >= MESH_PARALLEL_MIN ? n / 2 : n;
+  item_part part[2] = {{b, items, 0, half, 0, {0}, {0}},
+                       {b, items + half, half, n, 0, {0}, {0}}};
+  pthread_t thread;
+  bool threaded = half < n && pthread_create(&thread, NULL, make_items_thread,
+                                             &part[1]) == 0;
+  make_items(&part[0]);
+  if (threaded)
+    pthread_join(thread, NULL);
+  else
+    make_items(&part[1]);
+  uint32_t kept = part[0].n + part[1].n;
+  if (part[0].n < half && part[1].n)
+    memmove(items + part[0].n, items + half, part[1].n * sizeof *items);
+  for (int a = 0; a < 3; a++) {
+    float l = part[0].lo[a], h = part[0].hi[a];
+    l = part[1].lo[a] < l ? part[1].lo[a] : l;
+    h = part[1].hi[a] > h ? part[1].hi[a] : h;
+    part[0].lo[a] = l, part[0].hi[a] = h;
+  }
+  const float *lo = part[0].lo, *hi = part[0].hi;
+  if (kept)
     *box = (bbox){v3(lo[0], lo[1], lo[2]), v3(hi[0], hi[1], hi[2])};
   else
     box->lo = box->hi = v3(0, 0, 0);
-  return dropped;
+  return kept;
 }
 
 /* Puts the items of an array into leaf order: new[i] = old[order[i]],
@@ -769,32 +823,33 @@ static uint32_t *ids_to_tail(bvh_item *items, uint32_t n) {
 /* The hierarchy over the triangles; the per-face arrays follow its leaf
  * order.  The faces move into the build's items (shrunk to them when the
  * mesh keeps them), so the peak is the mesh plus 32 bytes a triangle. */
-static void build_hierarchy(mesh_data *d, mesh_build *b) {
-  uint32_t n = b->n_f;
-  bvh_item *items = xmalloc((size_t)n * sizeof *items);
-  for (uint32_t i = 0; i < n; i++) {
-    const uint32_t *f = b->f[i];
-    bvh_item *it = &items[i];
-    for (int a = 0; a < 3; a++) {
-      float x = b->v[f[0]][a], y = b->v[f[1]][a], z = b->v[f[2]][a];
-      float lo = x < y ? x : y, hi = x < y ? y : x;
-      it->lo[a] = z < lo ? z : lo;
-      it->hi[a] = z > hi ? z : hi;
-    }
-    it->id = i;
-    it->pad = 0;
+/* Drops the degenerate faces (returns how many) and builds the
+ * hierarchy over the others; the per-face arrays follow its leaf order.
+ * The faces move into the build's items (shrunk to them when the mesh
+ * keeps them), so the peak is the mesh plus 32 bytes a triangle. */
+static uint32_t build_hierarchy(mesh_data *d, mesh_build *b) {
+  uint32_t n_all = b->n_f;
+  bvh_item *items = xmalloc((size_t)(n_all ? n_all : 1) * sizeof *items);
+  uint32_t n = mesh_items(b, items, &d->box);
+  b->n_f = n;
+  if (n == 0) {
+    free(items);
+    return n_all;
   }
   d->nodes = bvh_build_items(items, n, &d->n_nodes);
   const uint32_t *order = ids_to_tail(items, n);
   /* the faces go into the items' memory, which is already in use (new
-     memory costs a page fault and the clearing of every page) */
+     memory costs a page fault and the clearing of every page); the
+     gathers also leave the degenerate faces out */
   _Static_assert(28 >= sizeof *b->f, "faces fit below the ids");
-  b->f = gather(b->f, sizeof *b->f, order, n, items);
+  uint32_t(*faces)[3] = b->f;
+  b->f = gather(faces, sizeof *b->f, order, n, items);
   if (b->fn && !b->fn_is_f)
     b->fn = gather(b->fn, sizeof *b->fn, order, n, NULL);
   if (b->fuv && !b->fuv_is_f)
     b->fuv = gather(b->fuv, sizeof *b->fuv, order, n, NULL);
   if (b->ft) b->ft = gather(b->ft, sizeof *b->ft, order, n, NULL);
+  return n_all - n;
 }
 
 /* Hands an array to the arena (to be freed with the scene), shrunk to
@@ -832,8 +887,7 @@ static void take_arrays(arena *a, mesh_data *d, mesh_build *b) {
 object *mesh_finish(arena *a, mesh_build *b, uint32_t *degenerate) {
   mesh_data *d = ARENA_NEW(a, mesh_data);
   /* an empty mesh (every triangle degenerate) bounds a point */
-  *degenerate = drop_degenerate(b, &d->box);
-  if (b->n_f) build_hierarchy(d, b);
+  *degenerate = build_hierarchy(d, b);
   vec3 in = b->inside;
   d->solid = fabs(in.x) >= MESH_EPSILON || fabs(in.y) >= MESH_EPSILON ||
              fabs(in.z) >= MESH_EPSILON;
