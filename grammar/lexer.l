@@ -400,6 +400,39 @@ static void drop_messages_from(struct lex_state *s, uint32_t r) {
   s->n_errors = n;
 }
 
+/* The second half's tokens are taken on two threads when there are at
+ * least this many. */
+#define TAKE_PARALLEL_MIN 65536
+
+/* A part of the second half's tokens to copy: [from, to) into f's from
+ * `at`, its numbers renumbered (the second half's `first` is f's
+ * `base`), its identifiers left to be interned (their number). */
+typedef struct take_part {
+  srcfile *f;
+  const srcfile *o;
+  uint32_t from, to, at, base, first, idents;
+} take_part;
+
+static void *take_part_run(void *arg) {
+  take_part *p = arg;
+  uint32_t *kind = p->f->kind + p->at, *pos = p->f->pos + p->at, idents = 0;
+  for (uint32_t i = p->from; i < p->to; i++) {
+    uint32_t w = p->o->kind[i];
+    int k = tok_kind(w);
+    uint32_t aux = tok_aux(w);
+    if (k == NUMBER && aux && !(aux & TOK_INT)) {
+      uint32_t n = p->base + (aux - 1 - p->first);
+      w = (uint32_t)k | (n + 1 < TOK_INT ? n + 1 : 0) << TOK_KIND_BITS;
+    } else if (k == IDENT) {
+      idents++;
+    }
+    *kind++ = w;
+    *pos++ = p->o->pos[i];
+  }
+  p->idents = idents;
+  return NULL;
+}
+
 /* Appends the second half's tokens from index `from` to f's. */
 static void take_other(struct lex_state *s, const srcfile *o, uint32_t from) {
   srcfile *f = s->file;
@@ -424,20 +457,30 @@ static void take_other(struct lex_state *s, const srcfile *o, uint32_t from) {
     memcpy(f->nums + base, o->nums + first, count * sizeof *f->nums);
     f->n_nums = base + count;
   }
-  for (uint32_t i = from; i < o->n_tok; i++) {
-    int kind = tok_kind(o->kind[i]);
-    uint32_t aux = tok_aux(o->kind[i]), off = o->pos[i];
-    if (kind == NUMBER && aux && !(aux & TOK_INT)) {
-      uint32_t n = base + (aux - 1 - first);
-      aux = n + 1 < TOK_INT ? n + 1 : 0;
-    } else if (kind == IDENT) {
-      sym_id sym = sym_intern(f->text + off, lex_ident_len(f->text + off));
-      aux = sym + 1 < TOK_INT ? sym + 1 : 0;
+  /* the copy on two threads (it writes memory not used before, and a
+     first write of a page costs more than the copy), then the
+     identifiers interned in file order */
+  uint32_t mid = from + (m >= TAKE_PARALLEL_MIN ? m / 2 : m);
+  take_part part[2] = {{f, o, from, mid, f->n_tok, base, first, 0},
+                       {f, o, mid, o->n_tok, f->n_tok + (mid - from), base,
+                        first, 0}};
+  pthread_t th;
+  bool threaded = mid < o->n_tok &&
+                  pthread_create(&th, NULL, take_part_run, &part[1]) == 0;
+  take_part_run(&part[0]);
+  if (threaded)
+    pthread_join(th, NULL);
+  else
+    take_part_run(&part[1]);
+  if (part[0].idents + part[1].idents)
+    for (uint32_t i = f->n_tok; i < f->n_tok + m; i++) {
+      if (tok_kind(f->kind[i]) != IDENT) continue;
+      const char *t = f->text + f->pos[i];
+      sym_id sym = sym_intern(t, lex_ident_len(t));
+      uint32_t aux = sym + 1 < TOK_INT ? sym + 1 : 0;
+      f->kind[i] = (uint32_t)IDENT | aux << TOK_KIND_BITS;
     }
-    f->kind[f->n_tok] = (uint32_t)kind | aux << TOK_KIND_BITS;
-    f->pos[f->n_tok] = off;
-    f->n_tok++;
-  }
+  f->n_tok += m;
 }
 
 /* Lexes f on two threads into s (see above); false when it did not (no

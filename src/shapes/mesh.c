@@ -717,7 +717,7 @@ void mesh_build_face(mesh_build *b, const uint32_t v[3], const uint32_t *n,
 
 typedef struct item_part {
   const mesh_build *b;
-  bvh_item *items; /* this part's first item */
+  bvh_item *items;   /* this part's first item */
   uint32_t from, to; /* its faces */
   uint32_t n;        /* items made */
   float lo[3], hi[3];

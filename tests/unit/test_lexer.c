@@ -359,6 +359,37 @@ static void mapped_files_lex_as_read(void **state) {
   assert_string_equal(messages(), "");
 }
 
+/* A big text in two halves: the second half's tokens are taken on two
+ * threads, with identifiers (interned in file order) and numbers on both
+ * sides of the middle. */
+static void big_halves_as_one(void **state) {
+  (void)state;
+  size_t cap = 4u << 20, n = 0;
+  char *text = malloc(cap);
+  for (unsigned i = 0; n + 200 < cap; i++)
+    n += (size_t)sprintf(text + n,
+                         "#declare A%u = <%u.5, -%u, %ue-3>; sphere { A%u, "
+                         "0.%u } // %u\n<%u,%u,%u>, 2.%u,\n",
+                         i % 5000, i, i % 97, i % 13, i % 7000, i, i, i, i + 1,
+                         i + 2, i);
+  uint32_t keep = lex_split_min;
+  lex_split_min = UINT32_MAX;
+  srcfile *one = srcfile_from_string("big.pov", text);
+  lex_split_min = 1;
+  unsigned joined = lex_splits_joined;
+  srcfile *two = srcfile_from_string("big.pov", text);
+  lex_split_min = keep;
+  assert_int_equal(lex_splits_joined, joined + 1);
+  assert_true(one->n_tok > 4 * 65536);
+  assert_int_equal(one->n_tok, two->n_tok);
+  assert_memory_equal(one->kind, two->kind, one->n_tok * sizeof *one->kind);
+  assert_memory_equal(one->pos, two->pos, one->n_tok * sizeof *one->pos);
+  assert_int_equal(one->n_nums, two->n_nums);
+  assert_memory_equal(one->nums, two->nums, one->n_nums * sizeof *one->nums);
+  assert_string_equal(messages(), "");
+  free(text);
+}
+
 /* A mapped file cut short after it was loaded: reading past its new end
  * ends the run with a message and status 1 (in a child process). */
 static void mapped_file_cut_short(void **state) {
@@ -420,6 +451,7 @@ int main(void) {
       cmocka_unit_test_setup_teardown(mapped_files_lex_as_read, setup,
                                       teardown),
       cmocka_unit_test_setup_teardown(mapped_file_cut_short, setup, teardown),
+      cmocka_unit_test_setup_teardown(big_halves_as_one, setup, teardown),
       cmocka_unit_test_setup_teardown(two_halves_as_one_random, setup,
                                       teardown),
   };
