@@ -90,6 +90,7 @@ static size_t feed(struct lex_state *s, char *buf, size_t max);
 static void emit(struct lex_state *s, int kind, uint32_t off);
 static void number(struct lex_state *s, const char *text, uint32_t off);
 static bool vector_literal(struct lex_state *s, uint32_t off);
+static void list_comma(struct lex_state *s, const char *text, size_t len);
 static void lex_error(struct lex_state *s, uint32_t off, const char *msg);
 static void lex_message(struct lex_state *s, uint32_t off, const char *msg,
                         bool warning);
@@ -129,6 +130,8 @@ VECLIT  "<"{SP}{SNUM}{SP}(","{SP}{SNUM}{SP}){1,4}">"
 {NUM}                { number(yyextra, yytext, OFF()); }
 
 {VECLIT}             { if (!vector_literal(yyextra, OFF())) LESS_ALL_BUT_FIRST(); }
+{VECLIT}{SP}","{SP}  { if (!vector_literal(yyextra, OFF())) LESS_ALL_BUT_FIRST();
+                       else list_comma(yyextra, yytext, yyleng); }
 
 \"([^"\\]|\\(.|\n))*\"  { emit(yyextra, STRING, OFF()); }
 \"([^"\\]|\\(.|\n))*\\?  { lex_error(yyextra, OFF(),
@@ -242,6 +245,17 @@ static bool vector_literal(struct lex_state *s, uint32_t off) {
   }
   emit(s, VECTOR_LIT, off);
   return true;
+}
+
+/* The comma after a vector literal in a list (and the blanks either side
+ * of it) is taken in the same match, a mesh2's lists being mostly that:
+ * one match of flex's instead of three.  The comma is the match's last
+ * byte that is not blank. */
+static void list_comma(struct lex_state *s, const char *text, size_t len) {
+  if (s->synced) return;
+  size_t k = len - 1;
+  while (text[k] != ',') k--;
+  emit(s, ',', s->tok + (uint32_t)k);
 }
 
 static void lex_message(struct lex_state *s, uint32_t off, const char *msg,
