@@ -65,12 +65,14 @@ static srcfile *add(char *path, const char *name, const char *text,
 
    A read of a mapped file past its end (the file was cut short after it
    was mapped) raises SIGBUS.  The handler says which file, if the address
-   is in one, and ends the run; any other SIGBUS is the system's. */
+   is in one, and ends the run; any other SIGBUS is the system's.  At most
+   MAX_MAPS files are mapped at once (the others are read). */
+#define MAX_MAPS 64
 
 static struct {
   const char *lo, *hi;
   const char *name;
-} maps[64];
+} maps[MAX_MAPS];
 static volatile sig_atomic_t n_maps;
 
 static void put(const char *s) {
@@ -92,6 +94,13 @@ static void on_sigbus(int sig, siginfo_t *info, void *ctx) {
   raise(sig);
 }
 
+static bool map_slot_free(void) {
+  for (sig_atomic_t i = 0; i < n_maps; i++)
+    if (!maps[i].lo) return true;
+  return n_maps < MAX_MAPS;
+}
+
+/* Watches [p, p + n), in a slot map_slot_free found. */
 static void watch_map(const char *p, size_t n, const char *name) {
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
@@ -104,10 +113,8 @@ static void watch_map(const char *p, size_t n, const char *name) {
       maps[i].lo = p, maps[i].hi = p + n, maps[i].name = name;
       return;
     }
-  if (n_maps < (sig_atomic_t)(sizeof maps / sizeof *maps)) {
-    maps[n_maps].lo = p, maps[n_maps].hi = p + n, maps[n_maps].name = name;
-    n_maps++;
-  }
+  maps[n_maps].lo = p, maps[n_maps].hi = p + n, maps[n_maps].name = name;
+  n_maps++;
 }
 
 static void unwatch_map(const char *p) {
@@ -143,7 +150,7 @@ static char *read_all(const char *path, uint32_t *len, size_t *mapped) {
   struct stat st;
   if (fstat(fileno(fp), &st) == 0 && S_ISREG(st.st_mode) &&
       st.st_size < MAX_FILE_BYTES) {
-    if (st.st_size >= SRCFILE_MAP_MIN) {
+    if (st.st_size >= SRCFILE_MAP_MIN && map_slot_free()) {
       char *p = map_file(fileno(fp), (size_t)st.st_size, mapped);
       if (p) {
         fclose(fp);
