@@ -88,7 +88,7 @@ struct lex_state {
 static size_t feed(struct lex_state *s, char *buf, size_t max);
 
 static void emit(struct lex_state *s, int kind, uint32_t off);
-static void number(struct lex_state *s, const char *text, uint32_t off);
+static void number(struct lex_state *s, uint32_t off);
 static bool vector_literal(struct lex_state *s, uint32_t off);
 static void list_comma(struct lex_state *s, const char *text, size_t len);
 static void lex_error(struct lex_state *s, uint32_t off, const char *msg);
@@ -127,7 +127,7 @@ VECLIT  "<"{SP}{SNUM}{SP}(","{SP}{SNUM}{SP}){1,4}">"
 "//"[^\n]*           { }
 [ \t\r\n\f\v]+       { }
 
-{NUM}                { number(yyextra, yytext, OFF()); }
+{NUM}                { number(yyextra, OFF()); }
 
 {VECLIT}             { if (!vector_literal(yyextra, OFF())) LESS_ALL_BUT_FIRST(); }
 {VECLIT}{SP}","{SP}  { if (!vector_literal(yyextra, OFF())) LESS_ALL_BUT_FIRST();
@@ -205,11 +205,12 @@ static void emit(struct lex_state *s, int kind, uint32_t off) {
 }
 
 /* Numbers are decoded once, here, so that loops and macros replaying the
- * token do not parse its text again. */
-static void number(struct lex_state *s, const char *text, uint32_t off) {
+ * token do not parse its text again.  From the file's text, which has the
+ * room after it that lex_number reads (flex's buffer has not). */
+static void number(struct lex_state *s, uint32_t off) {
   /* before its value is stored: a number the second half has is its */
   if (at_other(s, NUMBER, off)) return;
-  double v = lex_number(text, NULL);
+  double v = lex_number(s->file->text + off, NULL);
   srcfile *f = s->file;
   uint32_t aux = 0;
   if (v < (double)(TOK_INT - 1) && v == (double)(uint32_t)v) {

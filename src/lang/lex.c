@@ -4,6 +4,7 @@
 #include <ctype.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 /* Powers of ten exactly representable in a double (10^22 is the largest),
  * for Clinger's fast path. */
@@ -24,15 +25,63 @@ static inline bool digit(char c) {
   return (unsigned char)(c - '0') < 10;
 }
 
+static const uint64_t pow10_u64[] = {1,      10,      100,      1000,     10000,
+                                     100000, 1000000, 10000000, 100000000};
+
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+/* SWAR ("SIMD within a register") on the 8 bytes at s, the first in the
+ * lowest byte: how many of them, from the first, are digits (0 to 8), and
+ * the value of those digits in *val. */
+#define ONES 0x0101010101010101ULL
+static inline int digits8(const char *s, uint64_t *val) {
+  uint64_t w;
+  memcpy(&w, s, 8);
+  uint64_t x = w ^ (ONES * '0'); /* a digit's byte is now its value */
+  /* bit 7 of a byte is set when it is not 0-9: 0x76 takes 10 and more
+     over 0x7f (within the byte, from its low 7 bits), and a byte that
+     had bit 7 set keeps it */
+  uint64_t not_digit =
+      (((x & (ONES * 0x7f)) + ONES * 0x76) | x) & (ONES * 0x80);
+  int k = not_digit ? __builtin_ctzll(not_digit) / 8 : 8;
+  if (k == 0) {
+    *val = 0;
+    return 0;
+  }
+  /* the k digits moved up to the high bytes: the number 0...0d1..dk,
+     with d1, the most significant, in the lowest of them */
+  uint64_t v = x << (8 * (8 - k));
+  /* pairs, then fours, then all eight: each lane's high half is the
+     next digits, less significant, and no lane overflows (99, 9999) */
+  v = (v * 10 + (v >> 8)) & 0x00ff00ff00ff00ffULL;
+  v = (v * 100 + (v >> 16)) & 0x0000ffff0000ffffULL;
+  v = (v * 10000 + (v >> 32)) & 0xffffffffULL;
+  *val = v;
+  return k;
+}
+#else
+static inline int digits8(const char *s, uint64_t *val) {
+  uint64_t v = 0;
+  int k = 0;
+  for (; k < 8 && digit(s[k]); k++) v = v * 10 + (uint64_t)(s[k] - '0');
+  *val = v;
+  return k;
+}
+#endif
+
 /* The digits at s, added to *mant: their number.  Only for the first 19
  * digits of a literal, which cannot overflow it (more wrap around, and
- * the caller reads the literal again). */
+ * the caller reads the literal again).  Reads up to 8 bytes past the
+ * last digit (LEX_NUMBER_PAD). */
 static inline int add_digits(const char *s, uint64_t *mant) {
-  uint64_t m = *mant;
-  const char *d = s;
-  for (; digit(*d); d++) m = m * 10 + (uint64_t)(*d - '0');
+  uint64_t m = *mant, v;
+  int n = 0, k;
+  do {
+    k = digits8(s + n, &v);
+    m = m * pow10_u64[k] + v;
+    n += k;
+  } while (k == 8);
   *mant = m;
-  return (int)(d - s);
+  return n;
 }
 
 /* The exponent part at s, if there is one: adds it to *exp10 and returns

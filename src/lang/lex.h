@@ -28,7 +28,10 @@ const char *lex_token_name(int kind);
 /* The bare spelling of a keyword token ("sphere"). */
 const char *lex_keyword_name(int kind);
 
-/* Decoding of token text starting at p. */
+/* Decoding of token text starting at p.  lex_number reads the number's
+ * digits 8 bytes at a time: p must have LEX_NUMBER_PAD readable bytes
+ * after the number's end (every file's text has, srcfile.h). */
+#define LEX_NUMBER_PAD 16
 double lex_number(const char *p, size_t *len);
 size_t lex_ident_len(const char *p);
 /* Decodes the string literal at p (starting with the quote) into out,

@@ -123,10 +123,11 @@ static void unwatch_map(const char *p) {
 }
 
 /* Maps len bytes of fd read-only with whole zero pages after them, so
- * that at least two NULs follow the text; NULL if the system will not. */
+ * that at least SRCFILE_PAD NULs follow the text; NULL if the system will
+ * not. */
 static char *map_file(int fd, size_t len, size_t *mapped) {
   size_t page = (size_t)sysconf(_SC_PAGESIZE);
-  size_t span = (len + 2 + page - 1) / page * page;
+  size_t span = (len + SRCFILE_PAD + page - 1) / page * page;
   char *p = mmap(NULL, span, PROT_READ, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (p == MAP_FAILED) return NULL;
   /* the file's pages over the zeros; past len its last page reads 0 */
@@ -139,8 +140,8 @@ static char *map_file(int fd, size_t len, size_t *mapped) {
   return p;
 }
 
-/* Reads the whole file with two NUL bytes after it; a big regular file is
- * mapped (*mapped its mapping's length, else 0). */
+/* Reads the whole file with SRCFILE_PAD NUL bytes after it; a big regular
+ * file is mapped (*mapped its mapping's length, else 0). */
 static char *read_all(const char *path, uint32_t *len, size_t *mapped) {
   *mapped = 0;
   FILE *fp = fopen(path, "rb");
@@ -158,15 +159,15 @@ static char *read_all(const char *path, uint32_t *len, size_t *mapped) {
         return p;
       }
     }
-    cap = (size_t)st.st_size + 3;
+    cap = (size_t)st.st_size + SRCFILE_PAD + 1;
   }
   char *buf = xmalloc(cap);
   for (;;) {
-    if (cap - n < 3) {
+    if (cap - n < SRCFILE_PAD + 1) {
       cap *= 2;
       buf = xrealloc(buf, cap);
     }
-    size_t got = fread(buf + n, 1, cap - n - 2, fp);
+    size_t got = fread(buf + n, 1, cap - n - SRCFILE_PAD, fp);
     n += got;
     if (got == 0) break;
     if (n > MAX_FILE_BYTES) {
@@ -182,7 +183,7 @@ static char *read_all(const char *path, uint32_t *len, size_t *mapped) {
     free(buf);
     return NULL;
   }
-  buf[n] = buf[n + 1] = '\0';
+  memset(buf + n, 0, SRCFILE_PAD);
   *len = (uint32_t)n;
   return buf;
 }
@@ -201,10 +202,9 @@ srcfile *srcfile_load(const char *path, const char *name) {
 
 srcfile *srcfile_from_string(const char *name, const char *text) {
   size_t n = strlen(text);
-  char *buf = malloc(n + 2);
-  if (!buf) abort();
+  char *buf = xmalloc(n + SRCFILE_PAD);
   memcpy(buf, text, n);
-  buf[n] = buf[n + 1] = '\0';
+  memset(buf + n, 0, SRCFILE_PAD);
   char path[64];
   snprintf(path, sizeof path, "<string %u>", reg.n);
   return add(dup_str(path), name, buf, (uint32_t)n, 0);

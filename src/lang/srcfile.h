@@ -12,14 +12,19 @@
 #include <stdint.h>
 
 #include "lang/diag.h"
+#include "lang/lex.h"
+
+/* NUL bytes after every file's text: lex_number reads the 8 bytes at a
+ * place before it knows where a number ends. */
+#define SRCFILE_PAD LEX_NUMBER_PAD
 
 typedef struct srcfile {
   uint32_t id;
   char *path; /* as opened */
   char *name; /* as shown in messages */
   char *dir;  /* folder of path, for relative includes */
-  /* read-only, with at least two NUL bytes after its len bytes (a big
-     file is a mapping of it: see srcfile_load) */
+  /* read-only, with SRCFILE_PAD NUL bytes after its len bytes (a big file
+     is a mapping of it: see srcfile_load) */
   const char *text;
   uint32_t len;
   size_t mapped;        /* bytes mapped at text, 0 if it was read into memory */

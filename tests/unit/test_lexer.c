@@ -148,10 +148,45 @@ static void numbers_decode_exactly(void **state) {
                          "1e400"};
   for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
     size_t len;
-    double v = lex_number(cases[i], &len);
+    char text[64] = {0}; /* with the room lex_number reads after it */
+    strcpy(text, cases[i]);
+    double v = lex_number(text, &len);
     assert_true(v == strtod(cases[i], NULL));
     assert_int_equal(len, strlen(cases[i]));
   }
+}
+
+/* Digits are read 8 bytes at a time: numbers of every length up to 24
+ * digits, with a point anywhere, an exponent or not, and each byte that
+ * may follow them, decode as strtod reads them, and end where it stops. */
+static void numbers_of_every_length(void **state) {
+  (void)state;
+  const char after[] = {'\0', ' ', ',', '>',    '/',
+                        ':',  'e', 'x', '\x80', '\xff'};
+  uint32_t seed = 777;
+  for (int digits = 1; digits <= 24; digits++)
+    for (int point = -1; point <= digits; point++)
+      for (int e = 0; e < 3; e++)
+        for (size_t a = 0; a < sizeof after; a++) {
+          char text[64] = {0};
+          int n = 0;
+          for (int d = 0; d < digits; d++) {
+            if (d == point) text[n++] = '.';
+            seed = seed * 1103515245u + 12345u;
+            text[n++] = (char)('0' + (seed >> 16) % 10);
+          }
+          if (point == digits) text[n++] = '.';
+          if (e == 1) n += sprintf(text + n, "e-%u", (seed >> 8) % 40);
+          if (e == 2) n += sprintf(text + n, "E+%u", (seed >> 8) % 40);
+          text[n] = after[a];
+          size_t len;
+          double v = lex_number(text, &len);
+          char *end;
+          double want = strtod(text, &end);
+          if (v != want || len != (size_t)(end - text))
+            fail_msg("'%s': %.17g (%zu bytes), strtod %.17g (%zu)", text, v,
+                     len, want, (size_t)(end - text));
+        }
 }
 
 static void strings_decode(void **state) {
@@ -442,6 +477,7 @@ int main(void) {
                                       teardown),
       cmocka_unit_test_setup_teardown(nested_comments, setup, teardown),
       cmocka_unit_test_setup_teardown(numbers_decode_exactly, setup, teardown),
+      cmocka_unit_test_setup_teardown(numbers_of_every_length, setup, teardown),
       cmocka_unit_test_setup_teardown(strings_decode, setup, teardown),
       cmocka_unit_test_setup_teardown(numbers_and_names_decoded_once, setup,
                                       teardown),
