@@ -5,7 +5,7 @@
  * lines, as in POV-Ray. */
 %option reentrant noyywrap nounput noinput never-interactive 8bit
 %option prefix="lexer_" extra-type="struct lex_state *"
-%option nodefault warn full
+%option nodefault warn fast
 
 %top{
 #include <config.h>
