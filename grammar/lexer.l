@@ -129,9 +129,12 @@ VECLIT  "<"{SP}{SNUM}{SP}(","{SP}{SNUM}{SP}){1,4}">"
 
 {NUM}                { number(yyextra, OFF()); }
 
-{VECLIT}             { if (!vector_literal(yyextra, OFF())) LESS_ALL_BUT_FIRST(); }
-{VECLIT}{SP}","{SP}  { if (!vector_literal(yyextra, OFF())) LESS_ALL_BUT_FIRST();
-                       else list_comma(yyextra, yytext, yyleng); }
+{VECLIT}             { if (!vector_literal(yyextra, OFF()))
+                         LESS_ALL_BUT_FIRST(); }
+{VECLIT}{SP}","{SP}  { if (!vector_literal(yyextra, OFF()))
+                         LESS_ALL_BUT_FIRST();
+                       else
+                         list_comma(yyextra, yytext, yyleng); }
 
 \"([^"\\]|\\(.|\n))*\"  { emit(yyextra, STRING, OFF()); }
 \"([^"\\]|\\(.|\n))*\\?  { lex_error(yyextra, OFF(),
@@ -350,10 +353,11 @@ static void lex_state_init(struct lex_state *s, srcfile *f, uint32_t len) {
 
    A file of lex_split_min bytes or more is lexed in two halves at once.
    The split point p is a newline near the middle.  The main thread lexes
-   [0, p) and the second thread [p + 1, end), into arrays of its own.  Then the main thread
-   goes back to the start of its last token (or of a vector literal the
-   end may have cut: a '<' followed only by numbers, commas and signs),
-   lexes on over the real text, and stops at the first token the second
+   [0, p), and the second thread [p + 1, end) into arrays of its own.
+   Then the main thread goes back to the start of its last token (or of a
+   vector literal the end may have cut: a '<' followed only by numbers,
+   commas and signs), lexes on over the real text, and stops at the first
+   token the second
    half also has at the same place with the same kind; the second half's
    tokens from there on are taken, with its numbers renumbered and its
    identifiers interned in file order, so that the tokens, the numbers
