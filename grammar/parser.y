@@ -1815,7 +1815,7 @@ expr:
   NUMBER                      { $$ = value_float($1); }
 | NUM_ID
 | vector
-| '(' full ')'                { $$ = $2; }
+| '(' full ')'                { $$ = value_plain($2); }
 | const_kw                    { $$ = expr_constant(L, $1, @1); }
 | num_fn '(' args ')'         { $$ = expr_call(L, $1, @1, $3); }
 | FUNCTION_ID '(' args ')'    { $$ = fnp_call(L, $1, $3, @1); }

@@ -166,11 +166,12 @@ value expr_binary(lang *L, int op, value a, value b, srcloc at) {
      the promotion below (which gives the same components for them) */
   if (a.kind == VAL_FLOAT && b.kind == VAL_FLOAT) {
     value r = value_float(apply(op, a.u.v[0], b.u.v[0], at));
-    /* a vector's member first: the rest of its vector goes along, each
-       component with the float on the right (value_plain) */
+    /* a vector's member first: the rest of its vector goes along as it
+       is, the float on the right taking part in the first component only
+       (value_plain; <1, 2, 3>.y * 2 is <4, 2, 3> where a vector is read) */
     if (a.dim > 1 && is_arith(op)) {
       r.dim = a.dim;
-      for (int i = 1; i < a.dim; i++) r.u.v[i] = arith(op, a.u.v[i], b.u.v[0]);
+      for (int i = 1; i < a.dim; i++) r.u.v[i] = a.u.v[i];
     }
     return r;
   }
@@ -204,9 +205,10 @@ value expr_unary(lang *L, int op, value a, srcloc at) {
     diag_error(at, "operator '%c' cannot take a %s", op, kind_name(&a));
     return value_float(0);
   }
-  if (op == '!') a = value_plain(a);
-  /* (a vector's member negates the rest of its vector too) */
-  int n = a.kind == VAL_FLOAT && a.dim > 1 ? a.dim : dim_of(&a);
+  /* a vector's member: the operator takes its first component only, the
+     rest of its vector goes along (-<1, 2, 3>.y is <-2, 2, 3> where a
+     vector is read) */
+  int n = dim_of(&a);
   for (int i = 0; i < n; i++) {
     double v = a.u.v[i];
     a.u.v[i] = op == '-' ? -v : op == '!' ? !expr_truth(v) : v;

@@ -108,8 +108,10 @@ static inline value value_float(double f) {
  * the rest of the vector: where POV-Ray reads a vector (a position, a
  * direction, vlength's argument ...) and such a float comes first in the
  * expression, it reads that vector with the member in its first place
- * (<1, 2, 3>.y as <2, 2, 3>), as POV-Ray 3.7 does.  Everywhere else it
- * is the float.  A stored value is always the float alone. */
+ * (<1, 2, 3>.y as <2, 2, 3>), as POV-Ray 3.7 does; an operator with a
+ * float on its right, or a unary one, changes the first component only.
+ * Everywhere else it is the float, and so it is in parentheses.  A
+ * stored value is always the float alone. */
 static inline value value_plain(value v) {
   if (v.kind == VAL_FLOAT) v.dim = 1;
   return v;

@@ -32,6 +32,7 @@ typedef enum xop {
   XN_CALL,   /* a built-in function: expr_call */
   XN_RGB,    /* rgb EXPR and friends: expr_rgb */
   XN_COLOUR, /* color EXPR: expr_to_colour */
+  XN_PLAIN,  /* ( EXPR ): value_plain */
 } xop;
 
 typedef struct xnode xnode;
@@ -378,10 +379,12 @@ static xnode *primary(xcomp *x) {
   }
   case '(': {
     x->pos++;
-    xnode *nd = full_expr(x);
+    xnode *in = full_expr(x);
     if (x->bad || peek(x, 0) != ')') return reject(x);
     x->pos++;
-    nd->first = at; /* what encloses it sees the '(' */
+    /* what encloses it sees the '(' */
+    xnode *nd = node(x, XN_PLAIN, 0, in->loc, at, 1);
+    nd->kid[0] = in;
     return nd;
   }
   case '<': return vector(x);
@@ -610,6 +613,7 @@ static value run(xrun *r, const xnode *nd) {
   }
   case XN_UNARY: return expr_unary(L, nd->tok, run(r, nd->kid[0]), nd->loc);
   case XN_MEMBER: return expr_member(L, run(r, nd->kid[0]), nd->tok, nd->loc);
+  case XN_PLAIN: return value_plain(run(r, nd->kid[0]));
   case XN_SELECT: {
     value c = run(r, nd->kid[0]);
     value a = run(r, nd->kid[1]);
