@@ -122,6 +122,13 @@ static void unwatch_map(const char *p) {
     if (maps[i].lo == p) maps[i].lo = maps[i].hi = NULL;
 }
 
+/* The pages mapped at once (Linux), not at their first reads. */
+#ifdef MAP_POPULATE
+#define MAP_POPULATE_IF_ANY MAP_POPULATE
+#else
+#define MAP_POPULATE_IF_ANY 0
+#endif
+
 /* Maps len bytes of fd read-only with whole zero pages after them, so
  * that at least SRCFILE_PAD NULs follow the text; NULL if the system will
  * not. */
@@ -131,8 +138,8 @@ static char *map_file(int fd, size_t len, size_t *mapped) {
   char *p = mmap(NULL, span, PROT_READ, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (p == MAP_FAILED) return NULL;
   /* the file's pages over the zeros; past len its last page reads 0 */
-  if (mmap(p, len, PROT_READ, MAP_PRIVATE | MAP_FIXED | MAP_POPULATE, fd, 0) ==
-      MAP_FAILED) {
+  if (mmap(p, len, PROT_READ, MAP_PRIVATE | MAP_FIXED | MAP_POPULATE_IF_ANY, fd,
+           0) == MAP_FAILED) {
     munmap(p, span);
     return NULL;
   }
