@@ -1206,6 +1206,58 @@ static bool is_patterned_item(const ast *it) {
          it->kind == K_MATERIAL_MAP || it->kind == K_UV_MAPPING;
 }
 
+/* A pigment's pattern with one more transformation, the last declared. */
+static const pigment *pigment_then(lang *L, const pigment *p, const xform *x) {
+  if (!p || !p->pat) return p;
+  pigment *q = arena_dup(L->mem, p, sizeof *q);
+  pattern *pat = arena_dup(L->mem, p->pat, sizeof *pat);
+  warp_add_transform(L->mem, pat, x);
+  q->pat = pat;
+  return q;
+}
+
+/* A normal's pattern with one more transformation, the last declared. */
+static const tnormal *normal_then(lang *L, const tnormal *n, const xform *x) {
+  if (!n || !n->pat || n->pat->kind == PAT_NONE) return n;
+  tnormal *q = arena_dup(L->mem, n, sizeof *q);
+  pattern *pat = arena_dup(L->mem, n->pat, sizeof *pat);
+  warp_add_transform(L->mem, pat, x);
+  q->pat = pat;
+  return q;
+}
+
+/* A texture's transformations in POV-Ray belong to its pigment and normal
+ * (it transforms them when the texture is transformed), so a pigment or
+ * normal given to the texture afterwards is not under them, and the
+ * transformations of a pigment or normal block that changes the
+ * texture's come after them.  Here they are the layer's pattern space,
+ * which applies before the pigment's and normal's own: a new pigment gets
+ * their inverse as its last transformation, and a pigment block is read
+ * between them and their inverse; the same for normals. */
+static const pigment *texture_pigment(lang *L, const texture *t, ast *it) {
+  const xform *x = t->pattern;
+  if (!x || xform_is_identity(x)) {
+    if (it->kind == AST_IDENT) return it->v[0].u.pig;
+    return evtex_pigment(L, it, t->pigment);
+  }
+  xform undo = {x->inv, x->fwd};
+  if (it->kind == AST_IDENT) return pigment_then(L, it->v[0].u.pig, &undo);
+  const pigment *base = pigment_then(L, t->pigment, x);
+  return pigment_then(L, evtex_pigment(L, it, base), &undo);
+}
+
+static const tnormal *texture_normal(lang *L, const texture *t, ast *it) {
+  const xform *x = t->pattern;
+  if (!x || xform_is_identity(x)) {
+    if (it->kind == AST_IDENT) return it->v[0].u.nor;
+    return evtex_normal(L, it, t->normal);
+  }
+  xform undo = {x->inv, x->fwd};
+  if (it->kind == AST_IDENT) return normal_then(L, it->v[0].u.nor, &undo);
+  const tnormal *base = normal_then(L, t->normal, x);
+  return normal_then(L, evtex_normal(L, it, base), &undo);
+}
+
 /* The items of a plain texture: identifiers of its parts, its blocks and
  * transformations. */
 static void plain_item(lang *L, texture **tp, ast *it) {
@@ -1215,13 +1267,13 @@ static void plain_item(lang *L, texture **tp, ast *it) {
   case AST_IDENT:
     switch (it->v[0].kind) {
     case VAL_TEXTURE: *tp = copy_layers(L, it->v[0].u.tex); return;
-    case VAL_PIGMENT: t->pigment = it->v[0].u.pig; return;
-    case VAL_NORMAL: t->normal = it->v[0].u.nor; return;
+    case VAL_PIGMENT: t->pigment = texture_pigment(L, t, it); return;
+    case VAL_NORMAL: t->normal = texture_normal(L, t, it); return;
     case VAL_FINISH: t->finish = it->v[0].u.fin; return;
     }
     break;
-  case K_PIGMENT: t->pigment = evtex_pigment(L, it, t->pigment); return;
-  case K_NORMAL: t->normal = evtex_normal(L, it, t->normal); return;
+  case K_PIGMENT: t->pigment = texture_pigment(L, t, it); return;
+  case K_NORMAL: t->normal = texture_normal(L, t, it); return;
   case K_FINISH: t->finish = eval_finish_block(L, it, t->finish); return;
   case K_NO_BUMP_SCALE:
     if (t->normal) {
