@@ -374,7 +374,7 @@ static void yyerror(const srcloc *loc, struct lang *L, const char *msg);
 %type <node> spline_item
 %type <list> spline_items
 %type <val> colour colour_head colour2 rgb_form kw_colour string opt_num
-%type <val> decl_value arg_value any_id array_value
+%type <val> decl_value arg_value any_id array_value texture_part_id
 %type <list> array_dims array_init init_list
 %type <node> init_item
 %type <num> defined_arg
@@ -1077,17 +1077,24 @@ texture:
 
 texture_body:
   texture_head texture_items
-    { if ($1.head && $2.head && $2.head->kind == AST_IDENT)
+    { if ($1.head && $2.head && $2.head->kind == AST_IDENT &&
+          $2.head->v[0].kind == VAL_TEXTURE)
         diag_error($2.head->loc, "%s", TEXTURE_ID_NOT_FIRST);
       $$ = ast_list_join($1, $2); }
 ;
 
+/* a texture identifier, then pigment, normal and finish identifiers, as
+   POV-Ray takes them before the blocks (texture { T_Id P_Id F_Id ... }) */
 texture_head:
   %empty                      { $$ = ast_list_empty(); }
 | TEXTURE_ID                  { $$ = ast_list_one(ast_new(L, AST_IDENT, @1, 1, V1($1), L1(@1))); }
-| PIGMENT_ID                  { $$ = ast_list_one(ast_new(L, AST_IDENT, @1, 1, V1($1), L1(@1))); }
-| NORMAL_ID                   { $$ = ast_list_one(ast_new(L, AST_IDENT, @1, 1, V1($1), L1(@1))); }
-| FINISH_ID                   { $$ = ast_list_one(ast_new(L, AST_IDENT, @1, 1, V1($1), L1(@1))); }
+| texture_head texture_part_id { $$ = ast_list_add($1, ast_new(L, AST_IDENT, @2, 1, V1($2), L1(@2))); }
+;
+
+texture_part_id:
+  PIGMENT_ID
+| NORMAL_ID
+| FINISH_ID
 ;
 
 texture_items:
@@ -2212,6 +2219,15 @@ static bool wrong_kind_in_block(struct lang *L, yysymbol_kind_t bad) {
   if (!want || want == L->last_tok) return false;
   const char *found = lex_token_name(L->last_tok);
   const char *wanted = lex_token_name(want);
+  if (kw == K_TEXTURE && (L->last_tok == PIGMENT_ID ||
+                          L->last_tok == NORMAL_ID || L->last_tok == FINISH_ID)) {
+    diag_error(L->last_loc,
+               "%s is %s %s: in texture { } it goes before the blocks "
+               "(pigment { }, finish { } ...), after a texture identifier "
+               "if there is one, as in POV-Ray",
+               sym_name(L->last_tok_sym), article(found), found);
+    return true;
+  }
   diag_error(L->last_loc, "%s is %s %s, but %s { } takes %s %s here",
              sym_name(L->last_tok_sym), article(found), found,
              lex_keyword_name(kw), article(wanted), wanted);

@@ -2,8 +2,10 @@
 // A texture identifier with transformations of its own, then changed: a
 // pigment or normal block's transformations come after the texture's
 // (POV-Ray transforms a texture's pigment and normal when the texture is
-// transformed), a pigment or normal identifier given afterwards is not
-// under them, and a layered texture's block changes its top layer.  The
+// transformed), a pigment or normal identifier given afterwards (a
+// block's first item, or a bare identifier after the texture's, which
+// POV-Ray takes before the blocks) is not under them, and a layered
+// texture's block changes its top layer.  The
 // floor is the case of POV-Ray's interior/ballbox1.pov: a layered stone
 // texture from stones.inc turned by a pigment block.
 #version 3.7;
@@ -32,3 +34,5 @@ box { -0.5, 0.5 texture { T pigment { warp { turbulence 0.4 } scale 1.5 } }
 box { -0.5, 0.5 texture { T normal { N translate 0.4*y } } translate <0.8, 0, 0> }
 box { -0.5, 0.5 texture { T pigment { P } normal { N } } translate <2.4, 0.07, 0> }
 sphere { <0, 1.6, 0.6>, 0.6 texture { T_Stone1 pigment { scale 0.5 } } }
+// identifiers after a texture identifier: not under its transformations
+sphere { <-1.6, 1.5, 0.8>, 0.5 texture { T P N } }
