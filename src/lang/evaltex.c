@@ -1206,23 +1206,24 @@ static bool is_patterned_item(const ast *it) {
          it->kind == K_MATERIAL_MAP || it->kind == K_UV_MAPPING;
 }
 
-/* A pigment's pattern with one more transformation, the last declared. */
-static const pigment *pigment_then(lang *L, const pigment *p, const xform *x) {
-  if (!p || !p->pat) return p;
-  pigment *q = arena_dup(L->mem, p, sizeof *q);
-  pattern *pat = arena_dup(L->mem, p->pat, sizeof *pat);
-  warp_add_transform(L->mem, pat, x);
-  q->pat = pat;
+/* A pattern with one more transformation, the last declared. */
+static const pattern *pattern_then(lang *L, const pattern *p, const xform *x) {
+  pattern *q = arena_dup(L->mem, p, sizeof *q);
+  warp_add_transform(L->mem, q, x);
   return q;
 }
 
-/* A normal's pattern with one more transformation, the last declared. */
+static const pigment *pigment_then(lang *L, const pigment *p, const xform *x) {
+  if (!p || !p->pat) return p;
+  pigment *q = arena_dup(L->mem, p, sizeof *q);
+  q->pat = pattern_then(L, p->pat, x);
+  return q;
+}
+
 static const tnormal *normal_then(lang *L, const tnormal *n, const xform *x) {
   if (!n || !n->pat || n->pat->kind == PAT_NONE) return n;
   tnormal *q = arena_dup(L->mem, n, sizeof *q);
-  pattern *pat = arena_dup(L->mem, n->pat, sizeof *pat);
-  warp_add_transform(L->mem, pat, x);
-  q->pat = pat;
+  q->pat = pattern_then(L, n->pat, x);
   return q;
 }
 
@@ -1231,29 +1232,33 @@ static const tnormal *normal_then(lang *L, const tnormal *n, const xform *x) {
  * normal given to the texture afterwards is not under them, and the
  * transformations of a pigment or normal block that changes the
  * texture's come after them.  Here they are the layer's pattern space,
- * which applies before the pigment's and normal's own: a new pigment gets
- * their inverse as its last transformation, and a pigment block is read
- * between them and their inverse; the same for normals. */
-static const pigment *texture_pigment(lang *L, const texture *t, ast *it) {
+ * which applies before the pigment's and normal's own: a new pigment or
+ * normal gets their inverse as its last transformation, and a block is
+ * read between them and their inverse.  Returns them (and their inverse
+ * in *undo), or NULL when there are none. */
+static const xform *layer_space(const texture *t, xform *undo) {
   const xform *x = t->pattern;
-  if (!x || xform_is_identity(x)) {
-    if (it->kind == AST_IDENT) return it->v[0].u.pig;
-    return evtex_pigment(L, it, t->pigment);
-  }
-  xform undo = {x->inv, x->fwd};
-  if (it->kind == AST_IDENT) return pigment_then(L, it->v[0].u.pig, &undo);
+  if (!x || xform_is_identity(x)) return NULL;
+  *undo = (xform){x->inv, x->fwd};
+  return x;
+}
+
+static const pigment *texture_pigment(lang *L, const texture *t, ast *it) {
+  xform undo;
+  const xform *x = layer_space(t, &undo);
+  if (it->kind == AST_IDENT)
+    return x ? pigment_then(L, it->v[0].u.pig, &undo) : it->v[0].u.pig;
+  if (!x) return evtex_pigment(L, it, t->pigment);
   const pigment *base = pigment_then(L, t->pigment, x);
   return pigment_then(L, evtex_pigment(L, it, base), &undo);
 }
 
 static const tnormal *texture_normal(lang *L, const texture *t, ast *it) {
-  const xform *x = t->pattern;
-  if (!x || xform_is_identity(x)) {
-    if (it->kind == AST_IDENT) return it->v[0].u.nor;
-    return evtex_normal(L, it, t->normal);
-  }
-  xform undo = {x->inv, x->fwd};
-  if (it->kind == AST_IDENT) return normal_then(L, it->v[0].u.nor, &undo);
+  xform undo;
+  const xform *x = layer_space(t, &undo);
+  if (it->kind == AST_IDENT)
+    return x ? normal_then(L, it->v[0].u.nor, &undo) : it->v[0].u.nor;
+  if (!x) return evtex_normal(L, it, t->normal);
   const tnormal *base = normal_then(L, t->normal, x);
   return normal_then(L, evtex_normal(L, it, base), &undo);
 }
