@@ -37,7 +37,7 @@ libgrammar_a_CFLAGS = -std=c11 -Wall -Wno-unused-function \
 	-Wno-sign-compare $(SAN_CFLAGS) $(COV_CFLAGS)
 
 libscry_a_SOURCES = \
-	src/util/arena.c src/util/arena.h \
+	src/util/arena.c src/util/arena.h src/util/pair.c src/util/pair.h \
 	src/math/vec.h src/math/xform.c src/math/xform.h \
 	src/math/bbox.c src/math/bbox.h src/math/roots.c src/math/roots.h src/math/povrand.h \
 	src/lang/diag.c src/lang/diag.h src/lang/srcfile.c src/lang/srcfile.h \

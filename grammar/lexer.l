@@ -27,6 +27,7 @@
 #include "lang/symtab.h"
 #include "parser.h"
 #include "util/arena.h"
+#include "util/pair.h"
 
 /* Lexing stops reporting after this many errors in one file: a binary
  * file given as a scene would otherwise print one message per byte. */
@@ -483,14 +484,7 @@ static void take_other(struct lex_state *s, const srcfile *o, uint32_t from) {
   take_part part[2] = {{f, o, from, mid, f->n_tok, base, first, 0},
                        {f, o, mid, o->n_tok, f->n_tok + (mid - from), base,
                         first, 0}};
-  pthread_t th;
-  bool threaded = mid < o->n_tok &&
-                  pthread_create(&th, NULL, take_part_run, &part[1]) == 0;
-  take_part_run(&part[0]);
-  if (threaded)
-    pthread_join(th, NULL);
-  else
-    take_part_run(&part[1]);
+  run_pair(take_part_run, &part[0], &part[1], mid < o->n_tok);
   if (part[0].idents + part[1].idents)
     for (uint32_t i = f->n_tok; i < f->n_tok + m; i++) {
       if (tok_kind(f->kind[i]) != IDENT) continue;

@@ -2,7 +2,6 @@
 
 #include <float.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdalign.h>
 #include <stddef.h>
 #include <stdlib.h>
@@ -14,6 +13,7 @@
 
 #include "render/stats.h"
 #include "util/arena.h"
+#include "util/pair.h"
 
 /* Centroids are binned into this many slots per axis for the SAH (a node
  * of fewer items uses as many bins as it has items: the bins' setup and
@@ -490,11 +490,7 @@ static void build_root(build *bd, uint32_t n, const bounds *bn) {
                {*bd, pair + 1, left, n - left, child[1], &kid[1]}};
   h[1].bd.n_nodes = bd->n_nodes + 2 * left;
   for (int k = 0; k < 2; k++) set_box(&bd->nodes[pair + k], &child[k]);
-  pthread_t thread;
-  bool threaded = pthread_create(&thread, NULL, build_half, &h[0]) == 0;
-  if (!threaded) build_half(&h[0]);
-  build_half(&h[1]);
-  if (threaded) pthread_join(thread, NULL);
+  run_pair(build_half, &h[1], &h[0], true);
   bd->n_nodes = h[1].bd.n_nodes; /* the left half's unused range stays */
 }
 

@@ -9,12 +9,12 @@
 #include "shapes/mesh.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "shapes/triangle.h"
 #include "util/arena.h"
+#include "util/pair.h"
 
 /* Hits closer than this (along the unit direction in mesh space) are the
  * surface the ray starts on: POV-Ray's DEPTH_TOLERANCE for meshes. */
@@ -700,9 +700,6 @@ void mesh_build_face(mesh_build *b, const uint32_t v[3], const uint32_t *n,
 
 /* ---- Finishing -------------------------------------------------------- */
 
-/* Drops the zero-area triangles from every per-face array; returns how
- * many went, and the box of the corners of the others in *box (a point
- * when there are none). */
 /* ---- The hierarchy over the triangles --------------------------------
 
    One pass over the faces drops the degenerate ones (zero area: POV-Ray
@@ -765,14 +762,7 @@ static uint32_t mesh_items(const mesh_build *b, bvh_item *items, bbox *box) {
   uint32_t n = b->n_f, half = n >= MESH_PARALLEL_MIN ? n / 2 : n;
   item_part part[2] = {{b, items, 0, half, 0, {0}, {0}},
                        {b, items + half, half, n, 0, {0}, {0}}};
-  pthread_t thread;
-  bool threaded = half < n && pthread_create(&thread, NULL, make_items_thread,
-                                             &part[1]) == 0;
-  make_items(&part[0]);
-  if (threaded)
-    pthread_join(thread, NULL);
-  else
-    make_items(&part[1]);
+  run_pair(make_items_thread, &part[0], &part[1], half < n);
   uint32_t kept = part[0].n + part[1].n;
   if (part[0].n < half && part[1].n)
     memmove(items + part[0].n, items + half, part[1].n * sizeof *items);
@@ -820,9 +810,6 @@ static uint32_t *ids_to_tail(bvh_item *items, uint32_t n) {
   return ids;
 }
 
-/* The hierarchy over the triangles; the per-face arrays follow its leaf
- * order.  The faces move into the build's items (shrunk to them when the
- * mesh keeps them), so the peak is the mesh plus 32 bytes a triangle. */
 /* Drops the degenerate faces (returns how many) and builds the
  * hierarchy over the others; the per-face arrays follow its leaf order.
  * The faces move into the build's items (shrunk to them when the mesh
